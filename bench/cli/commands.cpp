@@ -9,6 +9,7 @@
 #include "exsched/problem/check.hpp"
 #include "exsched/problem/formats.hpp"
 #include "exsched/problem/generators.hpp"
+#include "exsched/mip/write_model.hpp"
 #include "exsched/solvers/registry.hpp"
 
 namespace exsched::cli {
@@ -109,7 +110,7 @@ void add_info(CLI::App& app) {
 
 void add_solve(CLI::App& app) {
   auto* cmd = app.add_subcommand("solve", "solve an instance with one backend; writes one solution JSON");
-  static std::string path, fmt = "auto", backend = "hill-climb", out, level = "warning";
+  static std::string path, fmt = "auto", backend = "hill-climb", out, level = "warning", model_out;
   static double time_limit = 60.0, gap = 1e-9;
   static std::uint64_t seed = 1;
   static long long nodes = -1;
@@ -127,9 +128,16 @@ void add_solve(CLI::App& app) {
   cmd->add_option("--opt", opts, "backend option KEY=VALUE (repeatable; see `exsched backends --options`)");
   cmd->add_option("--log-level", level, "quiet|warning|info|debug")->capture_default_str();
   cmd->add_option("-o,--output", out, "solution file (default: stdout)");
+  cmd->add_option("--write-model", model_out,
+                  "also write the MIP our exact backends solve (the gap orienteering model, or the request "
+                  "model when the instance has requests) as free MPS to this file, for outside solvers");
   cmd->callback([] {
     const Problem p = read_problem(path, format_from_string(fmt));
     auto solver = make_solver(backend);
+    if (!model_out.empty()) {
+      const std::string written = write_model_mps(p, model_out);  // throws InputError
+      std::cerr << "exsched: " << written << '\n';
+    }
     SolveOptions so;
     so.time_limit_s = time_limit;
     so.seed = seed;

@@ -61,6 +61,7 @@ class RandomExploration final : public Solver {
     specs.push_back(
         {"min-tasks", T::integer, "4", "fewest exploration tasks drawn (Section 6.2: 4)", 0, 1000});
     specs.push_back({"max-tasks", T::integer, "7", "most exploration tasks drawn (Section 6.2: 7)", 0, 1000});
+    specs.push_back(request_solver_option_spec());
     return specs;
   }
 
@@ -73,6 +74,7 @@ class RandomExploration final : public Solver {
     try {
       const auto specs = options();
       validate_params(name(), specs, opt.params);
+      validate_request_solver(name(), opt.params);
       fp = flexibility_params(opt.params);
       min_tasks = static_cast<int>(param_int(specs, opt.params, "min-tasks"));
       max_tasks = static_cast<int>(param_int(specs, opt.params, "max-tasks"));
@@ -107,12 +109,12 @@ class RandomExploration final : public Solver {
           {v, std::max(p.visit(v).window_open, rb.t_begin), std::min(p.visit(v).window_close, rb.t_end)});
     const Deadline half(deadline.remaining_s() / 2.0);
     search.deadline = &half;
-    EarliestResult er = schedule_earliest(p, all, search);
+    EarliestResult er = schedule_requests(p, all, search, opt.params);
     res.stats["nodes"] = static_cast<double>(er.nodes + rr.nodes);
     bool with_tasks = !er.route.empty();
     if (!with_tasks) {
       search.deadline = &deadline;
-      er = schedule_earliest(p, rr.windows, search);
+      er = schedule_requests(p, rr.windows, search, opt.params);
       res.stats["nodes"] += static_cast<double>(er.nodes);
     }
     res.stats["tasks"] = with_tasks ? static_cast<double>(tasks.size()) : 0.0;

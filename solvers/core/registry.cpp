@@ -12,6 +12,9 @@ const std::vector<BackendInfo>& backends() {
       {"random", "random exploration: 4 to 7 random tasks scheduled with the requests (Section 6.2)", false, nullptr, make_random_exploration},
       {"ils", "iterated local search for the OPTW (Vansteenwegen et al. 2009)", false, make_ils, nullptr},
       {"sails", "simulated-annealing ILS with swap, 2-opt, relocate, replace (after Gunawan et al. 2017)", false, make_sails, nullptr},
+      {"mip", "our branch-and-bound (dual simplex, subtour and clique cuts) on the gap orienteering MIP", true, make_mip, nullptr},
+      {"cbc", "CBC (one thread) on the same gap orienteering MIP", true, make_cbc, nullptr},
+      {"glpk", "GLPK glp_intopt on the same gap orienteering MIP", true, make_glpk, nullptr},
   };
   return list;
 }

@@ -4,6 +4,7 @@
 #include <sstream>
 #include <utility>
 
+#include "exsched/mip/request_scheduler.hpp"
 #include "exsched/solvers/backends.hpp"
 #include "exsched/solvers/log.hpp"
 #include "exsched/solvers/pipeline/earliest.hpp"
@@ -24,10 +25,15 @@ std::vector<OptionSpec> restriction_option_specs() {
   };
 }
 
+OptionSpec request_solver_option_spec() {
+  return {"request-solver", OptionSpec::Type::text, "exact",
+          "how requests are scheduled as early as possible: exact (search over orders), mip (the request "
+          "MIP by our branch-and-bound), cbc or glpk (the same MIP by CBC or GLPK)"};
+}
+
 std::vector<OptionSpec> pipeline_option_specs() {
   auto specs = restriction_option_specs();
-  specs.push_back({"request-solver", OptionSpec::Type::text, "exact",
-                   "how requests are scheduled as early as possible: exact (branch-and-bound over orders)"});
+  specs.push_back(request_solver_option_spec());
   return specs;
 }
 
@@ -42,9 +48,20 @@ FlexibilityParams flexibility_params(const Params& params) {
 
 void validate_request_solver(const std::string& backend, const Params& params) {
   auto it = params.find("request-solver");
-  if (it != params.end() && it->second != "exact")
+  if (it != params.end() && it->second != "exact" && it->second != "mip" && it->second != "cbc" &&
+      it->second != "glpk")
     throw InputError("backend '" + backend + "': option 'request-solver': unknown value '" + it->second +
-                     "' (known: exact)");
+                     "' (known: exact, mip, cbc, glpk)");
+}
+
+EarliestResult schedule_requests(const Problem& p, std::span<const TimedVisit> visits,
+                                 const EarliestOptions& options, const Params& params) {
+  auto it = params.find("request-solver");
+  const std::string which = it == params.end() ? "exact" : it->second;
+  if (which == "mip") return schedule_earliest_mip(p, visits, options, MipEngine::ours);
+  if (which == "cbc") return schedule_earliest_mip(p, visits, options, MipEngine::cbc);
+  if (which == "glpk") return schedule_earliest_mip(p, visits, options, MipEngine::glpk);
+  return schedule_earliest(p, visits, options);
 }
 
 std::uint64_t gap_seed(std::uint64_t seed, std::size_t gap) {
@@ -139,7 +156,7 @@ class Pipeline final : public Solver {
       return res;
     }
     // Step 2: the requests as early as possible inside the restricted windows.
-    const EarliestResult er = schedule_earliest(p, rr.windows, search);
+    const EarliestResult er = schedule_requests(p, rr.windows, search, opt.params);
     res.stats["request_orders_explored"] = static_cast<double>(er.orders);
     res.stats["request_nodes"] = static_cast<double>(er.nodes + rr.nodes);
     if (er.route.empty()) {

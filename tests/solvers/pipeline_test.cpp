@@ -166,10 +166,10 @@ TEST(Pipeline, RejectsUnknownOptionsNamingTheBackend) {
   EXPECT_EQ(r.status, Status::error);
   EXPECT_NE(r.message.find("backend 'hill-climb': unknown option 'flexstep'"), std::string::npos)
       << r.message;
-  o.params = {{"request-solver", "mip"}};
+  o.params = {{"request-solver", "lp"}};
   r = solver->solve(office(1), o);
   EXPECT_EQ(r.status, Status::error);
-  EXPECT_NE(r.message.find("unknown value 'mip'"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("unknown value 'lp' (known: exact, mip, cbc, glpk)"), std::string::npos) << r.message;
   // The gap backend's own options pass through.
   o.params = {{"request-solver", "exact"}, {"reward-at-start", "true"}, {"minlength", "3"}};
   r = solver->solve(office(1), o);
@@ -178,6 +178,41 @@ TEST(Pipeline, RejectsUnknownOptionsNamingTheBackend) {
   for (const auto& s : solver->options()) names.insert(s.name);
   for (const char* n : {"minlength", "flex-step", "resolution", "request-solver", "reward-at-start", "trace"})
     EXPECT_TRUE(names.count(n)) << n;
+}
+
+double start_sum(const Result& r, bool all_visits) {
+  if (!all_visits) return r.objective.at(1);
+  double sum = 0.0;
+  for (const ScheduledVisit& sv : r.schedule.routes.at(0).visits) sum += sv.start;
+  return sum;
+}
+
+// --request-solver: the order search and the request MIP (ours, CBC, GLPK)
+// minimise the same sum of start times, so the requests start at the same
+// times, and the random baseline draws the same tasks with every engine.
+TEST(Pipeline, EveryRequestSolverGivesTheSameEarliestRequests) {
+  for (const char* backend : {"hill-climb", "random"}) {
+    auto solver = make_solver(backend);
+    for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+      const Problem p = office(seed);
+      SolveOptions o;
+      o.seed = seed;
+      const Result exact = solver->solve(p, o);
+      expect_valid(p, exact);
+      for (const char* engine : {"mip", "cbc", "glpk"}) {
+        o.params = {{"request-solver", engine}};
+        const Result r = solver->solve(p, o);
+        SCOPED_TRACE(std::string(backend) + " " + engine + " seed " + std::to_string(seed));
+        expect_valid(p, r);
+        // The minimised sum: of the requests' starts for the pipeline
+        // (objective 1, Section 5.2), of every start for `random` (which
+        // schedules its drawn tasks together with the requests; ties
+        // between the two parts may split differently).
+        EXPECT_NEAR(start_sum(r, std::string(backend) == "random"), start_sum(exact, std::string(backend) == "random"),
+                    1e-6);
+      }
+    }
+  }
 }
 
 TEST(Pipeline, JointlyInfeasibleRequestsAreReportedInfeasible) {

@@ -4,21 +4,32 @@
 // interval of exploration with the gap backend and merge. The factory is
 // make_pipeline() in exsched/solvers/backends.hpp.
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "exsched/solvers/options.hpp"
+#include "exsched/solvers/pipeline/earliest.hpp"
 #include "exsched/solvers/pipeline/flexibility.hpp"
 
 namespace exsched {
 
 /// minlength, flex-step, resolution: shared by the pipeline and the `random` baseline.
 std::vector<OptionSpec> restriction_option_specs();
-/// The restriction options plus request-solver (values: exact).
+/// The option request-solver: how step 2 schedules the requests (values:
+/// exact, mip, cbc, glpk). Shared by the pipeline and the `random` baseline.
+OptionSpec request_solver_option_spec();
+/// The restriction options plus request-solver.
 std::vector<OptionSpec> pipeline_option_specs();
 /// Reads the restriction options (validated beforehand) into FlexibilityParams.
 FlexibilityParams flexibility_params(const Params& params);
 /// Throws InputError naming `backend` unless request-solver's value is known.
 void validate_request_solver(const std::string& backend, const Params& params);
+/// Schedules `visits` in their windows as early as possible with the engine
+/// named by params' request-solver: `exact` is schedule_earliest() (the order
+/// search), `mip`/`cbc`/`glpk` the request MIP (solvers/mip) through our
+/// branch-and-bound, CBC or GLPK. Same result contract for all four.
+EarliestResult schedule_requests(const Problem& p, std::span<const TimedVisit> visits,
+                                 const EarliestOptions& options, const Params& params);
 
 /// The seed handed to gap k's backend: SplitMix64 of (seed, k), so gaps draw
 /// independent streams and the whole run still follows SolveOptions::seed.

@@ -1,0 +1,238 @@
+// The gap backends `mip` (our branch-and-bound), `cbc` and `glpk` (the
+// reference solvers on the same GapModel). All three take the same primal
+// start, the same time limit and return schedules decoded the same way.
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+#include "exsched/mip/branch_and_bound.hpp"
+#include "exsched/mip/gap_model.hpp"
+#include "exsched/mip/reference.hpp"
+#include "exsched/solvers/backends.hpp"
+#include "exsched/solvers/log.hpp"
+#include "exsched/solvers/registry.hpp"
+
+namespace exsched {
+
+namespace {
+
+enum class Engine { ours, cbc, glpk };
+
+const char* engine_name(Engine e) {
+  switch (e) {
+    case Engine::ours: return "mip";
+    case Engine::cbc: return "cbc";
+    case Engine::glpk: return "glpk";
+  }
+  return "?";
+}
+
+Status to_status(mip::MipStatus s) {
+  switch (s) {
+    case mip::MipStatus::optimal: return Status::optimal;
+    case mip::MipStatus::infeasible: return Status::infeasible;
+    case mip::MipStatus::time_limit: return Status::time_limit;
+    case mip::MipStatus::node_limit: return Status::node_limit;
+    default: return Status::error;
+  }
+}
+
+// Index of the objective the gap model optimises (the first reward objective).
+int reward_objective(const Problem& p) {
+  for (std::size_t i = 0; i < p.objectives.size(); ++i)
+    if (p.objectives[i].kind == ObjectiveKind::optional_reward || p.objectives[i].kind == ObjectiveKind::total_reward)
+      return static_cast<int>(i);
+  return -1;
+}
+
+class MipGapSolver final : public Solver {
+ public:
+  explicit MipGapSolver(Engine e) : engine_(e) {}
+  std::string name() const override { return engine_name(engine_); }
+
+  std::vector<OptionSpec> options() const override {
+    using T = OptionSpec::Type;
+    std::vector<OptionSpec> o = {
+        {"primal-start", T::text, "hill-climb",
+         "gap backend whose schedule starts the search (none, hill-climb, ils, sails)"},
+        {"primal-start-time", T::real, "1", "seconds at most for the primal start (also capped at 5% of the limit)", 0, 1e6},
+        {"formulation", T::text, "big-m", "start-time model: big-m (t_i, big-M per arc) or time-flow (start carried on arcs)"},
+    };
+    if (engine_ == Engine::ours) {
+      o.push_back({"cuts", T::boolean, "true", "separate subtour and clique cuts"});
+      o.push_back({"root-cut-rounds", T::integer, "40", "separation rounds at the root", 0, 10000});
+      o.push_back({"node-cut-rounds", T::integer, "1", "separation rounds in tree nodes", 0, 10000});
+      o.push_back({"node-cut-depth", T::integer, "3", "tree depth up to which nodes separate cuts", 0, 100000});
+      o.push_back({"plunge", T::boolean, "true", "depth-first plunging between best-bound picks"});
+      o.push_back({"reliability", T::integer, "4", "observations before pseudocosts are trusted", 0, 1000});
+      o.push_back({"strong-branching", T::integer, "0", "unreliable candidates tried per node (reliability branching; 0: most fractional)", 0, 1000});
+      o.push_back({"factor", T::text, "auto", "basis LU: auto, dense (Eigen) or sparse (KLU)"});
+    }
+    return o;
+  }
+
+  Support supports(const Problem& p) const override {
+    const std::string why = mip::GapModel::unsupported_reason(p);
+    if (!why.empty()) return {false, why};
+    if (reward_objective(p) < 0) return {false, "no reward objective (optional_reward or total_reward) to maximise"};
+    return {};
+  }
+
+  Result solve(const Problem& p, const SolveOptions& opt) override;
+
+ private:
+  Engine engine_;
+};
+
+Result MipGapSolver::solve(const Problem& p, const SolveOptions& opt) {
+  const Deadline clock(opt.time_limit_s);
+  Result res;
+  res.backend = name();
+  const auto specs = options();
+  std::string start_backend;
+  double start_time = 1.0;
+  mip::BnbOptions bnb;
+  bool cuts = true;
+  mip::GapFormulation formulation = mip::GapFormulation::big_m;
+  try {
+    validate_params(name(), specs, opt.params);
+    start_backend = param_text(specs, opt.params, "primal-start");
+    start_time = param_real(specs, opt.params, "primal-start-time");
+    const std::string form = param_text(specs, opt.params, "formulation");
+    if (form == "time-flow") formulation = mip::GapFormulation::time_flow;
+    else if (form != "big-m") throw InputError("backend '" + name() + "': option 'formulation': expected big-m or time-flow, got '" + form + "'");
+    if (engine_ == Engine::ours) {
+      cuts = param_bool(specs, opt.params, "cuts");
+      bnb.root_cut_rounds = static_cast<int>(param_int(specs, opt.params, "root-cut-rounds"));
+      bnb.node_cut_rounds = static_cast<int>(param_int(specs, opt.params, "node-cut-rounds"));
+      bnb.node_cut_depth = static_cast<int>(param_int(specs, opt.params, "node-cut-depth"));
+      bnb.plunge = param_bool(specs, opt.params, "plunge");
+      bnb.reliability = static_cast<int>(param_int(specs, opt.params, "reliability"));
+      bnb.strong_branching_candidates = static_cast<int>(param_int(specs, opt.params, "strong-branching"));
+      const std::string f = param_text(specs, opt.params, "factor");
+      if (f == "dense") bnb.lp.factor = mip::FactorKind::dense;
+      else if (f == "sparse") bnb.lp.factor = mip::FactorKind::sparse;
+      else if (f != "auto") throw InputError("backend '" + name() + "': option 'factor': expected auto, dense or sparse, got '" + f + "'");
+    }
+    if (start_backend != "none" && start_backend != "hill-climb" && start_backend != "ils" && start_backend != "sails")
+      throw InputError("backend '" + name() + "': option 'primal-start': expected none, hill-climb, ils or sails, got '" + start_backend + "'");
+  } catch (const InputError& e) {
+    res.status = Status::error;
+    res.message = e.what();
+    return res;
+  }
+  if (const Support s = supports(p); !s.ok) {
+    res.status = Status::unsupported;
+    res.message = s.reason;
+    return res;
+  }
+  const int obj_index = reward_objective(p);
+  const mip::GapModel model(p, formulation);
+  res.stats["visits_kept"] = model.num_visits_kept();
+  res.stats["arcs"] = model.num_arcs();
+  res.stats["arcs_eliminated"] = model.arcs_eliminated();
+  res.stats["rows"] = model.mip().lp.num_rows();
+  res.stats["build_time_s"] = clock.elapsed_s();
+  if (model.infeasible()) {
+    res.status = Status::infeasible;
+    res.message = "the robot cannot even travel from its start to its end site within its interval";
+    res.wall_time_s = clock.elapsed_s();
+    return res;
+  }
+
+  // Primal start: the caller's incumbent and/or a fast gap backend.
+  std::optional<std::vector<double>> start;
+  double start_reward = -1.0;
+  auto offer = [&](const Schedule& s) {
+    if (auto x = model.encode(s)) {
+      const double r = model.reward_of(*x);
+      if (r > start_reward) start_reward = r, start = std::move(x);
+    }
+  };
+  if (opt.incumbent) offer(*opt.incumbent);
+  if (start_backend != "none" && model.num_visits_kept() > 0) {
+    try {
+      auto heuristic = make_gap_solver(start_backend);
+      SolveOptions sub;
+      sub.seed = opt.seed;
+      sub.log_level = LogLevel::quiet;
+      double limit = start_time;
+      if (std::isfinite(opt.time_limit_s)) limit = std::min(limit, 0.05 * opt.time_limit_s);
+      sub.time_limit_s = limit;
+      const Result h = heuristic->solve(p, sub);
+      if (has_schedule(h)) offer(h.schedule);
+    } catch (const InputError& e) {
+      log(opt.log_level, LogLevel::warning, name() + ": no primal start: " + e.what());
+    }
+  }
+  if (start) res.stats["primal_start_reward"] = start_reward;
+
+  mip::MipResult out;
+  mip::BnbStats bs;
+  const double remaining = clock.remaining_s();
+  if (engine_ == Engine::ours) {
+    bnb.time_limit_s = remaining;
+    bnb.node_limit = opt.node_limit;
+    bnb.relative_gap = opt.relative_gap;
+    bnb.seed = opt.seed;
+    bnb.progress = [&](const std::string& line) { log(opt.log_level, LogLevel::info, name() + " " + line); };
+    auto subtour = model.make_subtour_separator();
+    auto clique = model.make_clique_separator();
+    auto rounding = model.make_rounding_heuristic();
+    std::vector<mip::CutSeparator*> seps;
+    // The subtour separator is always on: it also enforces connectivity at
+    // integral points (exactness when visits of zero duration share a site).
+    seps.push_back(subtour.get());
+    if (cuts) seps.push_back(clique.get());
+    out = mip::branch_and_bound(model.mip(), bnb, seps, rounding.get(), start, &bs);
+    res.stats["cuts"] = static_cast<double>(bs.cuts);
+    res.stats["root_bound"] = -bs.root_bound;
+    res.stats["root_time_s"] = bs.root_time_s;
+    res.stats["max_depth"] = bs.max_depth;
+  } else {
+    mip::ReferenceOptions ro;
+    ro.time_limit_s = remaining;
+    ro.relative_gap = opt.relative_gap;
+    ro.node_limit = opt.node_limit;
+    ro.incumbent = start;
+    out = engine_ == Engine::cbc ? mip::cbc_solve_mip(model.mip(), ro) : mip::glpk_solve_mip(model.mip(), ro);
+    // A reference solver stopped before finding anything still has our start.
+    if (!out.has_solution && start && out.status != mip::MipStatus::infeasible) {
+      out.has_solution = true;
+      out.x = *start;
+      out.objective = model.mip().lp.objective(*start);
+    }
+  }
+  res.stats["nodes"] = static_cast<double>(out.nodes);
+  res.stats["lp_iterations"] = static_cast<double>(out.lp_iterations);
+  res.status = to_status(out.status);
+  res.message = out.message;
+  if (out.has_solution && res.status != Status::infeasible && res.status != Status::error) {
+    const auto sched = model.decode(out.x);
+    if (!sched) {
+      res.status = Status::error;
+      res.message = "the solver's solution does not decode to one route (a subtour of zero-time visits?)";
+    } else {
+      res.schedule = *sched;
+      const double reward = model.reward_of(out.x);
+      for (const Objective& o : p.objectives)
+        res.objective.push_back(o.kind == ObjectiveKind::optional_reward || o.kind == ObjectiveKind::total_reward ? reward : 0.0);
+    }
+  }
+  if (std::isfinite(out.bound) && res.status != Status::infeasible && res.status != Status::error) {
+    res.bound = model.mip().objective_scale * out.bound;
+    res.bound_objective = obj_index;
+  }
+  for (const auto& [t, v] : bs.trajectory) res.trajectory.emplace_back(t, model.mip().objective_scale * v);
+  res.stats["improvements"] = static_cast<double>(bs.improvements);
+  res.wall_time_s = clock.elapsed_s();
+  return res;
+}
+
+}  // namespace
+
+std::unique_ptr<Solver> make_mip() { return std::make_unique<MipGapSolver>(Engine::ours); }
+std::unique_ptr<Solver> make_cbc() { return std::make_unique<MipGapSolver>(Engine::cbc); }
+std::unique_ptr<Solver> make_glpk() { return std::make_unique<MipGapSolver>(Engine::glpk); }
+
+}  // namespace exsched

@@ -1,0 +1,534 @@
+// The branch-and-bound loop. See branch_and_bound.hpp for the contract and
+// docs/mip.md for the algorithm.
+#include "exsched/mip/branch_and_bound.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <climits>
+#include <cmath>
+#include <cstdio>
+#include <queue>
+
+#include "bnb/branching.hpp"
+
+namespace exsched::mip {
+
+double Cut::violation(const std::vector<double>& x) const {
+  double a = 0.0;
+  for (const Entry& e : entries) a += e.value * x[static_cast<std::size_t>(e.index)];
+  return std::max({0.0, lb - a, a - ub});
+}
+
+bool is_mip_feasible(const MipModel& model, const std::vector<double>& x, double tol, double int_tol) {
+  if (static_cast<int>(x.size()) != model.lp.num_cols()) return false;
+  for (double v : x)
+    if (!std::isfinite(v)) return false;
+  return model.lp.max_violation(x) <= tol && max_integrality_violation(model, x) <= int_tol;
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct BoundChange {
+  int col;
+  double lb, ub;
+};
+
+struct Node {
+  std::vector<BoundChange> changes;           // relative to the root bounds, applied in order
+  std::shared_ptr<const LpBasis> basis;       // the parent's optimal basis
+  double bound = -kInf;                       // the parent's LP objective
+  int depth = 0;
+  int branch_col = -1;                        // how this node was made (for pseudocosts)
+  bool branch_up = false;
+  double branch_frac = 0.0;
+};
+
+struct NodeOrder {
+  // Best bound first; among equal bounds the deeper node (closer to a leaf).
+  bool operator()(const Node& a, const Node& b) const {
+    if (a.bound != b.bound) return a.bound > b.bound;
+    return a.depth < b.depth;
+  }
+};
+
+// True when every objective value of an integer solution is an integer:
+// integral costs on integer columns, zero costs elsewhere, integral offset.
+bool objective_is_integral(const MipModel& m) {
+  if (m.lp.offset() != std::round(m.lp.offset())) return false;
+  for (int j = 0; j < m.lp.num_cols(); ++j) {
+    const double c = m.lp.cost(j);
+    if (c == 0.0) continue;
+    if (!m.integer[static_cast<std::size_t>(j)] || c != std::round(c)) return false;
+  }
+  return true;
+}
+
+bool is_fractional(const MipModel& m, const std::vector<double>& x, double tol) {
+  return max_integrality_violation(m, x) > tol;
+}
+
+class Search {
+ public:
+  Search(const MipModel& model, const BnbOptions& opt, const std::vector<CutSeparator*>& seps,
+         PrimalHeuristic* heur)
+      : model_(model), opt_(opt), seps_(seps), heur_(heur), lp_(model.lp, lp_options(opt)),
+        pc_(model.lp.num_cols()), integral_obj_(objective_is_integral(model)), t0_(Clock::now()) {
+    for (int j = 0; j < model.lp.num_cols(); ++j) {
+      root_lb_.push_back(model.lp.col_lb(j));
+      root_ub_.push_back(model.lp.col_ub(j));
+    }
+  }
+
+  MipResult run(const std::optional<std::vector<double>>& start, BnbStats& stats);
+
+ private:
+  static LpOptions lp_options(const BnbOptions& o) {
+    LpOptions l = o.lp;
+    l.seed = o.seed;
+    return l;
+  }
+  double elapsed() const { return std::chrono::duration<double>(Clock::now() - t0_).count(); }
+  double remaining() const { return opt_.time_limit_s - elapsed(); }
+  // A node whose bound is this high cannot improve the incumbent enough.
+  bool prunable(double bound) const {
+    if (!has_inc_) return false;
+    const double gap = opt_.relative_gap * std::max(1.0, std::abs(inc_obj_));
+    if (bound >= inc_obj_ - gap - 1e-9) return true;
+    return integral_obj_ && bound > inc_obj_ - 1.0 + 1e-6;
+  }
+  double rounded_bound(double b) const { return integral_obj_ ? std::ceil(b - 1e-6) : b; }
+  bool try_incumbent(std::vector<double> x);
+  std::vector<BoundChange> reduced_cost_fixings(double obj) const;
+  static constexpr int kNodeInfeasible = -2;
+  int strong_branch(const std::vector<double>& x, double obj, std::vector<BoundChange>& fixings);
+  void apply_bounds(const Node& node);
+  // Solves the LP of the current bounds; false when the node is done
+  // (infeasible or pruned); sets stop_ on limits.
+  bool solve_lp(double& obj);
+  bool cut_loop(int rounds, double& obj, bool root);
+  void log_progress(bool force);
+
+  const MipModel& model_;
+  const BnbOptions& opt_;
+  const std::vector<CutSeparator*>& seps_;
+  PrimalHeuristic* heur_;
+  LpSolver lp_;
+  detail::Pseudocosts pc_;
+  const bool integral_obj_;
+  Clock::time_point t0_;
+  std::vector<double> root_lb_, root_ub_;
+  std::vector<int> applied_;  // columns whose LP bounds differ from the root's
+  std::priority_queue<Node, std::vector<Node>, NodeOrder> open_;
+  bool has_inc_ = false;
+  double inc_obj_ = kInf;
+  std::vector<double> inc_x_;
+  BnbStats* stats_ = nullptr;
+  std::optional<MipStatus> stop_;
+  std::string error_;
+  double last_log_ = -1.0;
+  double current_bound_ = -kInf;
+  std::vector<Cut> cuts_;
+};
+
+bool Search::try_incumbent(std::vector<double> x) {
+  if (!is_mip_feasible(model_, x, opt_.feasibility_tol, opt_.integrality_tol)) return false;
+  for (std::size_t j = 0; j < x.size(); ++j)
+    if (model_.integer[j]) x[j] = std::round(x[j]);
+  // Lazily enforced constraints: a separator must accept the point.
+  for (CutSeparator* s : seps_) {
+    cuts_.clear();
+    s->separate(x, cuts_);
+    for (const Cut& c : cuts_)
+      if (c.violation(x) > opt_.feasibility_tol) return false;
+  }
+  const double obj = model_.lp.objective(x);
+  if (has_inc_ && obj >= inc_obj_ - 1e-9) return false;
+  has_inc_ = true;
+  inc_obj_ = obj;
+  inc_x_ = std::move(x);
+  ++stats_->improvements;
+  stats_->trajectory.emplace_back(elapsed(), obj);
+  return true;
+}
+
+// Reliability branching: the unreliable candidates (most fractional first,
+// at most strong_branching_candidates) are tried both ways with a few dual
+// iterations; their gains feed the pseudocosts, a side found infeasible
+// fixes the column the other way below this node (added to `fixings`), and
+// the product score over all candidates picks the column.
+int Search::strong_branch(const std::vector<double>& x, double obj, std::vector<BoundChange>& fixings) {
+  std::vector<std::pair<double, int>> unreliable;  // (distance from 1/2, column)
+  int top = INT_MIN;
+  std::vector<int> cand;
+  for (int j = 0; j < model_.lp.num_cols(); ++j) {
+    const auto k = static_cast<std::size_t>(j);
+    if (!model_.integer[k]) continue;
+    const double f = x[k] - std::floor(x[k]);
+    if (f <= opt_.integrality_tol || f >= 1.0 - opt_.integrality_tol) continue;
+    if (model_.priority[k] > top) {
+      top = model_.priority[k];
+      cand.clear();
+      unreliable.clear();
+    }
+    if (model_.priority[k] < top) continue;
+    cand.push_back(j);
+    if (!pc_.reliable(j, opt_.reliability)) unreliable.push_back({std::abs(f - 0.5), j});
+  }
+  if (cand.empty()) return -1;
+  std::sort(unreliable.begin(), unreliable.end());
+  if (unreliable.size() > static_cast<std::size_t>(opt_.strong_branching_candidates))
+    unreliable.resize(static_cast<std::size_t>(opt_.strong_branching_candidates));
+  if (!unreliable.empty()) {
+    const LpBasis saved = lp_.basis();
+    lp_.set_iteration_limit(opt_.strong_branching_iterations);
+    for (const auto& [dist, j] : unreliable) {
+      const auto k = static_cast<std::size_t>(j);
+      const double lb = lp_.model().col_lb(j), ub = lp_.model().col_ub(j);
+      const double f = x[k] - std::floor(x[k]);
+      bool infeasible[2] = {false, false};
+      for (int up = 0; up < 2; ++up) {
+        if (remaining() <= 0.0) break;
+        if (up) lp_.set_col_bounds(j, std::ceil(x[k]), ub);
+        else lp_.set_col_bounds(j, lb, std::floor(x[k]));
+        const LpStatus st = lp_.solve(remaining());
+        stats_->lp_iterations += lp_.last_iterations();
+        if (st == LpStatus::infeasible) infeasible[up] = true;
+        else if (st == LpStatus::optimal || st == LpStatus::iteration_limit)
+          pc_.observe(j, up == 1, f, lp_.objective() - obj);  // dual objective: a valid lower bound
+        lp_.set_col_bounds(j, lb, ub);
+      }
+      if (infeasible[0] && infeasible[1]) {
+        lp_.set_iteration_limit(-1);
+        return kNodeInfeasible;
+      }
+      if (infeasible[0] != infeasible[1]) {
+        const double v = infeasible[0] ? std::ceil(x[k]) : std::floor(x[k]);
+        const BoundChange c = infeasible[0] ? BoundChange{j, v, ub} : BoundChange{j, lb, v};
+        fixings.push_back(c);
+      }
+    }
+    lp_.set_iteration_limit(-1);
+    lp_.set_basis(saved);
+  }
+  int best = -1;
+  double best_score = -1.0;
+  for (int j : cand) {
+    bool fixed = false;
+    for (const BoundChange& c : fixings) fixed = fixed || c.col == j;
+    if (fixed) continue;
+    const double f = x[static_cast<std::size_t>(j)] - std::floor(x[static_cast<std::size_t>(j)]);
+    const double score = std::max(1e-6, pc_.down(j) * f) * std::max(1e-6, pc_.up(j) * (1.0 - f));
+    if (score > best_score) best_score = score, best = j;
+  }
+  return best;
+}
+
+std::vector<BoundChange> Search::reduced_cost_fixings(double obj) const {
+  std::vector<BoundChange> out;
+  if (!has_inc_ || !opt_.reduced_cost_fixing) return out;
+  // Any improving solution has objective below this.
+  double threshold = inc_obj_ - opt_.relative_gap * std::max(1.0, std::abs(inc_obj_));
+  if (integral_obj_) threshold = std::min(threshold, inc_obj_ - 1.0 + 1e-6);
+  const double slack = threshold - obj;
+  if (!(slack > 0.0)) return out;
+  const LpBasis b = lp_.basis();
+  const auto d = lp_.reduced_costs();
+  const LpModel& m = lp_.model();
+  for (int j = 0; j < m.num_cols(); ++j) {
+    const auto k = static_cast<std::size_t>(j);
+    if (!model_.integer[k] || m.col_lb(j) == m.col_ub(j)) continue;
+    const double range = m.col_ub(j) - m.col_lb(j);
+    if (b.cols[k] == VarStatus::at_lower && d[k] * range > slack + 1e-9 && std::isfinite(range))
+      out.push_back({j, m.col_lb(j), m.col_lb(j)});
+    else if (b.cols[k] == VarStatus::at_upper && -d[k] * range > slack + 1e-9 && std::isfinite(range))
+      out.push_back({j, m.col_ub(j), m.col_ub(j)});
+  }
+  return out;
+}
+
+void Search::apply_bounds(const Node& node) {
+  for (int j : applied_)
+    lp_.set_col_bounds(j, root_lb_[static_cast<std::size_t>(j)], root_ub_[static_cast<std::size_t>(j)]);
+  applied_.clear();
+  for (const BoundChange& c : node.changes) {
+    lp_.set_col_bounds(c.col, c.lb, c.ub);
+    applied_.push_back(c.col);
+  }
+}
+
+bool Search::solve_lp(double& obj) {
+  if (remaining() <= 0.0) {
+    stop_ = MipStatus::time_limit;
+    return false;
+  }
+  LpStatus st = lp_.solve(remaining());
+  stats_->lp_iterations += lp_.last_iterations();
+  if (st == LpStatus::numerical_error || st == LpStatus::iteration_limit) {
+    // Start this LP over from the slack basis before giving up on it.
+    lp_.reset_basis();
+    st = lp_.solve(remaining());
+    stats_->lp_iterations += lp_.last_iterations();
+  }
+  switch (st) {
+    case LpStatus::optimal:
+      obj = lp_.objective();
+      return !prunable(obj);
+    case LpStatus::infeasible:
+      return false;
+    case LpStatus::time_limit:
+      stop_ = MipStatus::time_limit;
+      return false;
+    case LpStatus::unbounded:
+      stop_ = MipStatus::unbounded;
+      return false;
+    default:
+      stop_ = MipStatus::error;
+      error_ = std::string("LP ") + to_string(st) + " in node " + std::to_string(stats_->nodes);
+      return false;
+  }
+}
+
+// Separation rounds at the current node. Returns false when the node is done.
+bool Search::cut_loop(int rounds, double& obj, bool root) {
+  int stalls = 0;
+  for (int round = 0;; ++round) {
+    const std::vector<double> x(lp_.x().begin(), lp_.x().end());
+    const bool frac = is_fractional(model_, x, opt_.integrality_tol);
+    if (seps_.empty() || (frac && round >= rounds)) return true;
+    cuts_.clear();
+    for (CutSeparator* s : seps_) s->separate(x, cuts_);
+    int added = 0;
+    for (const Cut& c : cuts_) {
+      if (c.violation(x) <= 1e-6) continue;
+      lp_.add_row(c.lb, c.ub, c.entries);
+      ++added;
+    }
+    if (added == 0) return true;
+    stats_->cuts += added;
+    const double before = obj;
+    if (!solve_lp(obj)) return false;
+    current_bound_ = std::max(current_bound_, obj);
+    if (frac && obj - before <= 1e-6 * std::max(1.0, std::abs(obj))) {
+      if (++stalls >= (root ? 3 : 1)) return true;
+    } else {
+      stalls = 0;
+    }
+  }
+}
+
+void Search::log_progress(bool force) {
+  if (!opt_.progress) return;
+  const double t = elapsed();
+  if (!force && t - last_log_ < opt_.log_interval_s) return;
+  last_log_ = t;
+  double lb = current_bound_;
+  if (!open_.empty()) lb = std::min(lb, open_.top().bound);
+  char buf[256];
+  const double gap = has_inc_ ? (inc_obj_ - lb) / std::max(1.0, std::abs(inc_obj_)) : kInf;
+  std::snprintf(buf, sizeof buf, "bnb: nodes %lld open %zu bound %.6g incumbent %.6g gap %.3g%% elapsed %.1f s",
+                static_cast<long long>(stats_->nodes), open_.size(), model_.objective_scale * lb,
+                has_inc_ ? model_.objective_scale * inc_obj_ : kInf, 100.0 * gap, t);
+  opt_.progress(buf);
+}
+
+MipResult Search::run(const std::optional<std::vector<double>>& start, BnbStats& stats) {
+  stats_ = &stats;
+  MipResult res;
+  if (start) try_incumbent(*start);
+  // Before any LP: the bound of the box alone (min of each cost over its column's range).
+  double box = model_.lp.offset();
+  for (int j = 0; j < model_.lp.num_cols(); ++j) {
+    const double c = model_.lp.cost(j);
+    if (c > 0) box += c * root_lb_[static_cast<std::size_t>(j)];
+    else if (c < 0) box += c * root_ub_[static_cast<std::size_t>(j)];
+  }
+  std::optional<Node> cur = Node{};
+  cur->bound = std::isnan(box) ? -kInf : box;
+  bool warm = false;  // the LP holds the parent's basis already (plunging)
+  bool complete = false;
+  for (;;) {
+    if (!cur) {
+      while (!open_.empty() && prunable(open_.top().bound)) open_.pop();
+      if (open_.empty()) {
+        complete = true;
+        break;
+      }
+      cur = open_.top();
+      open_.pop();
+      warm = false;
+    }
+    current_bound_ = cur->bound;
+    log_progress(false);
+    if (remaining() <= 0.0) {
+      stop_ = MipStatus::time_limit;
+      break;
+    }
+    if (opt_.node_limit >= 0 && stats.nodes >= opt_.node_limit) {
+      stop_ = MipStatus::node_limit;
+      break;
+    }
+    if (prunable(cur->bound)) {
+      cur.reset();
+      continue;
+    }
+    apply_bounds(*cur);
+    if (!warm && cur->basis) lp_.set_basis(*cur->basis);
+    ++stats.nodes;
+    stats.max_depth = std::max(stats.max_depth, cur->depth);
+    double obj = -kInf;
+    bool alive = solve_lp(obj);
+    // The node's LP value bounds its subtree (kept if a limit stops us here).
+    if (lp_.status() == LpStatus::optimal) cur->bound = std::max(cur->bound, obj);
+    if (stop_) break;
+    if (lp_.status() == LpStatus::optimal && cur->branch_col >= 0)
+      pc_.observe(cur->branch_col, cur->branch_up, cur->branch_frac, obj - cur->bound);
+    if (alive) {
+      const bool root = cur->depth == 0;
+      const int rounds = root ? opt_.root_cut_rounds : cur->depth <= opt_.node_cut_depth ? opt_.node_cut_rounds : 0;
+      alive = cut_loop(rounds, obj, root);
+      if (stop_) break;
+      if (root) {
+        stats.root_bound = alive ? obj : (has_inc_ ? inc_obj_ : kInf);
+        stats.root_time_s = elapsed();
+        // Drop the root cuts that ended inactive (basic slack), before any
+        // basis is stored in a node: stored bases must keep their row indices.
+        if (alive) {
+          const LpBasis b = lp_.basis();
+          std::vector<int> inactive;
+          for (int i = model_.lp.num_rows(); i < lp_.num_rows(); ++i)
+            if (b.rows[static_cast<std::size_t>(i)] == VarStatus::basic) inactive.push_back(i);
+          if (!inactive.empty()) {
+            lp_.remove_rows(inactive);
+            alive = solve_lp(obj);
+            if (stop_) break;
+          }
+        }
+      }
+    }
+    if (!alive) {
+      cur.reset();
+      continue;
+    }
+    std::vector<double> x(lp_.x().begin(), lp_.x().end());
+    if (!is_fractional(model_, x, opt_.integrality_tol)) {
+      try_incumbent(x);
+      cur.reset();
+      continue;
+    }
+    if (heur_ && (cur->depth == 0 || stats.nodes % std::max(1, opt_.heuristic_frequency) == 0))
+      if (auto h = heur_->run(x)) try_incumbent(std::move(*h));
+    if (prunable(obj)) {
+      cur.reset();
+      continue;
+    }
+    // Reduced-cost fixing: a nonbasic integer column whose move off its bound
+    // would push the bound past the incumbent stays at that bound below
+    // this node (at the root: for good).
+    std::vector<BoundChange> fixings = reduced_cost_fixings(obj);
+    if (cur->depth == 0) {
+      for (const BoundChange& c : fixings) {
+        root_lb_[static_cast<std::size_t>(c.col)] = c.lb;
+        root_ub_[static_cast<std::size_t>(c.col)] = c.ub;
+        lp_.set_col_bounds(c.col, c.lb, c.ub);
+      }
+      stats.fixed_at_root += static_cast<std::int64_t>(fixings.size());
+      fixings.clear();
+    }
+    const int j = opt_.strong_branching_candidates > 0 && cur->depth <= opt_.strong_branching_depth
+                      ? strong_branch(x, obj, fixings)
+                      : detail::select_branching_column(model_, x, pc_, opt_.integrality_tol, opt_.reliability);
+    if (j == kNodeInfeasible) {
+      cur.reset();
+      continue;
+    }
+    if (j < 0) {
+      // Strong branching fixed every candidate: re-solve this node with the fixings.
+      Node again = *cur;
+      again.changes.insert(again.changes.end(), fixings.begin(), fixings.end());
+      again.bound = obj;
+      cur = std::move(again);
+      warm = true;
+      continue;
+    }
+    const auto ju = static_cast<std::size_t>(j);
+    const double v = x[ju], f = v - std::floor(v);
+    auto basis = std::make_shared<const LpBasis>(lp_.basis());
+    Node down, up;
+    for (Node* c : {&down, &up}) {
+      c->changes = cur->changes;
+      c->basis = basis;
+      c->bound = obj;
+      c->depth = cur->depth + 1;
+      c->branch_col = j;
+      c->branch_frac = f;
+    }
+    for (Node* c : {&down, &up}) c->changes.insert(c->changes.end(), fixings.begin(), fixings.end());
+    down.branch_up = false;
+    up.branch_up = true;
+    down.changes.push_back({j, lp_.model().col_lb(j), std::floor(v)});
+    up.changes.push_back({j, std::ceil(v), lp_.model().col_ub(j)});
+    if (opt_.plunge) {
+      // Dive towards the nearer integer; the sibling waits in the queue.
+      const bool up_first = f >= 0.5;
+      open_.push(up_first ? std::move(down) : std::move(up));
+      cur = up_first ? std::move(up) : std::move(down);
+      warm = true;
+    } else {
+      open_.push(std::move(down));
+      open_.push(std::move(up));
+      cur.reset();
+    }
+  }
+  log_progress(true);
+
+  // Proven bound: the best open node (and the one interrupted).
+  double lb = has_inc_ ? inc_obj_ : kInf;
+  if (!complete) {
+    if (cur) lb = std::min(lb, std::max(cur->bound, current_bound_));
+    for (; !open_.empty(); open_.pop()) lb = std::min(lb, open_.top().bound);
+  }
+  res.nodes = stats.nodes;
+  res.lp_iterations = stats.lp_iterations;
+  res.has_solution = has_inc_;
+  if (has_inc_) {
+    res.x = inc_x_;
+    res.objective = inc_obj_;
+  }
+  if (stop_ == MipStatus::unbounded) {
+    res.status = MipStatus::unbounded;
+    return res;
+  }
+  if (stop_ == MipStatus::error) {
+    res.status = MipStatus::error;
+    res.message = error_;
+    res.bound = -kInf;
+    return res;
+  }
+  res.bound = std::min(rounded_bound(lb), has_inc_ ? inc_obj_ : kInf);
+  const bool gap_closed = has_inc_ && (complete || prunable(lb));
+  if (gap_closed) {
+    res.status = MipStatus::optimal;
+  } else if (complete) {
+    res.status = MipStatus::infeasible;
+    res.bound = kInf;
+  } else {
+    res.status = *stop_;
+  }
+  return res;
+}
+
+}  // namespace
+
+MipResult branch_and_bound(const MipModel& model, const BnbOptions& options,
+                           const std::vector<CutSeparator*>& separators, PrimalHeuristic* heuristic,
+                           const std::optional<std::vector<double>>& incumbent, BnbStats* stats) {
+  BnbStats local;
+  BnbStats& st = stats ? *stats : local;
+  st = BnbStats{};
+  Search search(model, options, separators, heuristic);
+  return search.run(incumbent, st);
+}
+
+}  // namespace exsched::mip

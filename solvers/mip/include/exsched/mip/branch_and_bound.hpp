@@ -1,0 +1,107 @@
+#pragma once
+// Our branch-and-bound on LP relaxations (docs/mip.md, "The branch-and-bound").
+//
+//  - Node selection: best bound, with depth-first plunging (after a node is
+//    branched, one child is solved next on the same LP basis, no refactor).
+//  - Branching: among the fractional integer columns of the highest priority,
+//    the most fractional one until pseudocosts are reliable (every candidate
+//    observed `reliability` times in each direction), then the pseudocost
+//    product score.
+//  - Children are warm-started from the parent's optimal basis.
+//  - Cuts: model-specific separators, called on every fractional LP solution
+//    at the root (many rounds) and in the tree (few rounds), and on every
+//    integral one (so a separator can also enforce constraints lazily).
+//  - A primal start (SolveOptions::incumbent or a fast heuristic) and a
+//    model-specific rounding heuristic give incumbents.
+//  - Limits: time, nodes, relative gap; a stopped run returns its incumbent
+//    and its proven bound.
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "exsched/mip/lp_solver.hpp"
+#include "exsched/mip/mip_model.hpp"
+#include "exsched/mip/reference.hpp"
+
+namespace exsched::mip {
+
+/// A cut lb <= sum value * x[index] <= ub, valid for every integer solution.
+struct Cut {
+  std::vector<Entry> entries;
+  double lb = -kInf;
+  double ub = kInf;
+  /// Violation of the cut by x (0 when satisfied).
+  double violation(const std::vector<double>& x) const;
+};
+
+/// A separator: given an LP solution (column values), appends cuts it
+/// violates. Contract: when x is integral on the integer columns and
+/// violates a constraint the separator stands for, it must return at least
+/// one cut (that is how lazily enforced constraints stay exact).
+class CutSeparator {
+ public:
+  virtual ~CutSeparator() = default;
+  virtual std::string name() const = 0;
+  virtual void separate(const std::vector<double>& x, std::vector<Cut>& out) = 0;
+};
+
+/// A primal heuristic: from an LP solution, a full column vector that is
+/// feasible for the MIP, or nothing. The branch-and-bound verifies it.
+class PrimalHeuristic {
+ public:
+  virtual ~PrimalHeuristic() = default;
+  virtual std::optional<std::vector<double>> run(const std::vector<double>& lp_x) = 0;
+};
+
+struct BnbOptions {
+  double time_limit_s = kInf;       // wall clock, whole solve
+  std::int64_t node_limit = -1;     // -1 none
+  double relative_gap = 1e-9;       // stop when (incumbent - bound) <= gap * max(1, |incumbent|)
+  double integrality_tol = 1e-6;    // |x - round(x)| below this is integral
+  double feasibility_tol = 1e-6;    // row/bound violation accepted for an incumbent
+  int reliability = 4;              // pseudocost observations per direction before trusting them
+  int root_cut_rounds = 40;         // separation rounds at the root
+  int node_cut_rounds = 1;          // separation rounds in tree nodes
+  int node_cut_depth = 3;           // separate in nodes up to this depth (and integral points always)
+  int heuristic_frequency = 20;     // run the primal heuristic every this many nodes (and at the root)
+  bool plunge = true;               // depth-first plunging
+  bool reduced_cost_fixing = true;  // fix columns whose reduced cost exceeds the gap
+  int strong_branching_candidates = 0;  // reliability branching: unreliable candidates tried per node (0: off)
+  int strong_branching_iterations = 25; // dual iterations per trial
+  int strong_branching_depth = 10;      // only in nodes up to this depth
+  std::uint64_t seed = 1;           // LP perturbation
+  LpOptions lp;                     // LP tolerances and factorisation
+  /// Progress sink, called at most once per `log_interval_s` with one line.
+  std::function<void(const std::string&)> progress;
+  double log_interval_s = 1.0;
+};
+
+struct BnbStats {
+  std::int64_t nodes = 0;
+  std::int64_t lp_iterations = 0;
+  std::int64_t cuts = 0;
+  std::int64_t improvements = 0;
+  int max_depth = 0;
+  std::int64_t fixed_at_root = 0;   // columns fixed for good by reduced costs at the root
+  double root_bound = -kInf;        // after the root cut loop, minimisation form
+  double root_time_s = 0.0;
+  /// (elapsed s, incumbent objective in minimisation form) at each improvement.
+  std::vector<std::pair<double, double>> trajectory;
+};
+
+/// Minimises `model`. separators and heuristic may be empty / null.
+/// `incumbent`, when given and feasible, is the primal start.
+MipResult branch_and_bound(const MipModel& model, const BnbOptions& options,
+                           const std::vector<CutSeparator*>& separators,
+                           PrimalHeuristic* heuristic,
+                           const std::optional<std::vector<double>>& incumbent,
+                           BnbStats* stats = nullptr);
+
+/// True when x satisfies every bound and row of `model` within tol and is
+/// integral on the integer columns within int_tol.
+bool is_mip_feasible(const MipModel& model, const std::vector<double>& x, double tol, double int_tol);
+
+}  // namespace exsched::mip

@@ -1,0 +1,133 @@
+#pragma once
+// The gap orienteering MIP (docs/mip.md, "Gap orienteering"): the task graph
+// of one interval of exploration — start site, optional visits with duration,
+// start window and reward (constant or piecewise linear in the start time),
+// end site, mutex groups, the robot's interval — as arc, visit and time variables. An OPTW file is this model too
+// (its vertex 0 is the start and the end, Tmax the end of the interval).
+//
+//   max  sum_i r_i y_i
+//   s.t. sum_j x_sj = 1,  sum_i x_ie = 1                 (leave the start, reach the end)
+//        sum_j x_ji = y_i = sum_j x_ij                    (flow through visit i)
+//        t_j >= t_i + s_ij - M_ij (1 - x_ij)              (time along arc i->j)
+//        sum_{i in G} y_i <= 1                            (mutex group G)
+//        sum_{ij} s_ij x_ij <= t_end - t_begin            (the time budget)
+//        t_j >= e_j + sum_i (e_i + s_ij - e_j)^+ x_ij      (arrival bounds, when
+//        t_i <= l_i - sum_j (l_i + s_ij - l_j)^+ x_ij       some window binds)
+//        e_i <= t_i <= l_i,  x, y binary
+//
+// with s_ij = dur_i + travel(to_i, from_j), e_i / l_i the earliest / latest
+// start of i reachable from the start and still reaching the end, and
+// M_ij = l_i + s_ij - e_j (the smallest valid big-M). Arcs that no schedule
+// can use (e_i + s_ij > l_j, or i, j in one mutex group) are eliminated
+// before the root; visits that cannot be done at all, or whose reward is
+// <= 0 all over their window (they never raise the objective), are left out.
+//
+// A reward that varies with the start time (piecewise linear) is modelled
+// exactly with one binary z_ik per linear piece k of it on [e_i, l_i]:
+//   sum_k z_ik = y_i,   t_k z_ik <= u_ik <= t_{k+1} z_ik,
+//   t_i = sum_k u_ik when y_i = 1,   reward_i = sum_k (alpha_k z_ik + beta_k u_ik),
+// and such a visit starts at its t_i (it may wait for a better reward).
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "exsched/mip/branch_and_bound.hpp"
+#include "exsched/mip/mip_model.hpp"
+#include "exsched/problem/problem.hpp"
+#include "exsched/problem/schedule.hpp"
+
+namespace exsched::mip {
+
+/// How the start times are modelled (both are exact; docs/mip.md compares them).
+enum class GapFormulation {
+  big_m,      // t_i per visit, t_j >= t_i + s_ij - M_ij (1 - x_ij) per arc (above)
+  time_flow,  // w_ij = start of i when arc i->j is used: e_i x_ij <= w_ij <= l_i x_ij,
+              // sum_i (w_ij + s_ij x_ij) <= sum_k w_jk per visit j (start arcs: (t_begin + s_sj) x_sj).
+              // A stronger LP relaxation, twice the columns of the arcs.
+};
+
+class GapModel {
+ public:
+  /// Why a Problem is not a gap model (empty when it is one).
+  static std::string unsupported_reason(const Problem& p);
+  /// Builds the model. Precondition: unsupported_reason(p) is empty.
+  explicit GapModel(const Problem& p, GapFormulation f = GapFormulation::big_m);
+  GapFormulation formulation() const { return formulation_; }
+
+  const MipModel& mip() const { return mip_; }
+  /// True when even the empty route (start -> end) does not fit the interval.
+  bool infeasible() const { return infeasible_; }
+  int num_visits_kept() const { return static_cast<int>(nodes_.size()); }
+  int num_arcs() const { return static_cast<int>(arcs_.size()); }
+  /// Arcs removed by the time-window and mutex elimination.
+  int arcs_eliminated() const { return arcs_eliminated_; }
+
+  /// The column vector of a valid schedule (visits left out of the model are
+  /// dropped from it first); nullopt when it does not fit the model.
+  std::optional<std::vector<double>> encode(const Schedule& s) const;
+  /// The route of a MIP solution, each visit at its earliest start along it.
+  /// nullopt when the arcs do not form one path covering every chosen visit
+  /// (which only a solution violating the model can do).
+  std::optional<Schedule> decode(const std::vector<double>& x) const;
+  /// Sum of rewards of the route in x (the objective in the problem's sense).
+  double reward_of(const std::vector<double>& x) const;
+
+  /// Generalised subtour elimination (connectivity) cuts
+  /// x(delta-(S)) >= y_k for k in S, separated by max-flow from the start.
+  std::unique_ptr<CutSeparator> make_subtour_separator() const;
+  /// Clique cuts sum_{i in C} y_i <= 1 on the conflict graph: mutex groups
+  /// joined with pairs of visits that no route can both contain.
+  std::unique_ptr<CutSeparator> make_clique_separator() const;
+  /// Greedy route along the largest LP arc values, repaired for time windows.
+  std::unique_ptr<PrimalHeuristic> make_rounding_heuristic() const;
+
+  /// One linear piece of a time-dependent reward on [t0, t1] (inside the
+  /// visit's window): reward = alpha + beta t. z = 1 selects the piece,
+  /// u carries the start time on it (t0 z <= u <= t1 z).
+  struct Segment {
+    double t0, t1, alpha, beta;
+    int z_col, u_col;
+  };
+  struct Node {  // a kept visit
+    VisitId visit;
+    double reward;    // constant reward; for a timed one its largest value in the window
+    double e, l;      // earliest / latest start
+    int y_col, t_col;  // t_col: big_m only (-1 otherwise)
+    std::vector<Segment> segments;  // non-empty when the reward varies within [e, l]
+  };
+  struct Arc {
+    int from, to;     // node index; kStart / kEnd for the sites
+    int col;
+    int w_col = -1;   // time_flow, arcs leaving a visit: start of `from` when used
+  };
+  static constexpr int kStart = -1;
+  static constexpr int kEnd = -2;
+  const std::vector<Node>& nodes() const { return nodes_; }
+  const std::vector<Arc>& arcs() const { return arcs_; }
+  /// s_ij between two kept visits (or the start / end), as in the model.
+  double separation(int from, int to) const;
+  const Problem& problem() const { return *p_; }
+
+ private:
+  void add_time_flow_rows();
+  // Time-dependent rewards (gap_rewards.cpp): the pieces of node i's reward
+  // on [e_i, l_i], their columns and the rows tying them to y_i and t_i.
+  void add_reward_segments(int i);
+  // Start time of a kept visit in a MIP solution (t_i, or the w of its out-arcs).
+  double start_value(int i, const std::vector<double>& x) const;
+
+  const Problem* p_;
+  GapFormulation formulation_;
+  MipModel mip_;
+  bool infeasible_ = false;
+  int arcs_eliminated_ = 0;
+  std::vector<Node> nodes_;
+  std::vector<Arc> arcs_;
+  std::vector<int> node_of_visit_;               // problem visit -> node or -1
+  std::vector<std::vector<int>> out_arcs_, in_arcs_;  // per node: arc indices
+  std::vector<int> start_arcs_, end_arcs_;
+  int direct_arc_ = -1;                           // start -> end
+};
+
+}  // namespace exsched::mip

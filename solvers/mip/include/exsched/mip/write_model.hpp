@@ -1,0 +1,19 @@
+#pragma once
+// `exsched solve INSTANCE --write-model F.mps`: the model our MIP backends
+// solve for this problem, in MPS, for any outside solver.
+#include <string>
+
+#include "exsched/problem/problem.hpp"
+
+namespace exsched {
+
+/// Writes to `path`: for a problem without required visits, the gap
+/// orienteering model that `mip`, `cbc` and `glpk` solve; otherwise the
+/// request-scheduling model of its required visits in their full windows
+/// (the pipeline's step 2 before any window restriction). Returns a one-line
+/// description ("gap orienteering model: 412 columns, 230 rows"). Throws
+/// InputError naming the path when the problem has no such model or the file
+/// cannot be written.
+std::string write_model_mps(const Problem& p, const std::string& path);
+
+}  // namespace exsched

@@ -1,0 +1,69 @@
+#pragma once
+// LU factorisation of the simplex basis B (m x m) with product-form updates.
+//
+// A fresh factorisation B0 = LU is computed with Eigen's PartialPivLU on the
+// dense matrix (small bases) or with SuiteSparse KLU (large sparse bases).
+// Each basis change (column at position p replaced by a_q, alpha = B^-1 a_q)
+// appends an eta matrix E = I + (alpha - e_p) e_p^T, so that
+// B_k = B0 E_1 ... E_k  and  B_k^-1 = E_k^-1 ... E_1^-1 B0^-1
+// (the product form of the inverse). The caller refactorises after
+// LpOptions::refactor_interval updates or when an update looks unstable.
+#include <cstddef>
+#include <memory>
+#include <vector>
+
+#include "exsched/mip/lp_model.hpp"
+#include "exsched/mip/lp_solver.hpp"
+
+namespace exsched::mip::detail {
+
+/// One basis column in sparse form (row index, value).
+using SparseColumn = std::vector<Entry>;
+
+class BasisFactor {
+ public:
+  BasisFactor();
+  ~BasisFactor();
+  BasisFactor(BasisFactor&&) noexcept;
+  BasisFactor& operator=(BasisFactor&&) noexcept;
+
+  /// Factorises the m x m matrix whose columns are `cols`. Returns false when
+  /// the matrix is numerically singular (nothing usable is kept then).
+  bool factor(int m, const std::vector<SparseColumn>& cols, FactorKind kind, int dense_limit);
+
+  /// x := B^-1 x, x dense of size m.
+  void ftran(std::vector<double>& x) const;
+  /// x := B^-T x.
+  void btran(std::vector<double>& x) const;
+  /// Records the replacement of the column at position p; alpha = B^-1 a_q
+  /// (before the change). Returns false when |alpha[p]| is too small to trust.
+  bool update(int p, const std::vector<double>& alpha);
+
+  int num_updates() const { return static_cast<int>(etas_.size()); }
+  /// Nonzeros stored in the eta file, to trigger early refactorisation.
+  std::size_t eta_nonzeros() const { return eta_nnz_; }
+  bool is_sparse() const { return sparse_ != nullptr; }
+
+ private:
+  struct Eta {
+    int p;
+    double pivot;
+    std::vector<Entry> others;  // (i, alpha_i), i != p
+  };
+  struct Dense;
+  struct Sparse;
+  int m_ = 0;
+  std::unique_ptr<Dense> dense_;
+  std::unique_ptr<Sparse> sparse_;
+  std::vector<Eta> etas_;
+  std::size_t eta_nnz_ = 0;
+};
+
+/// Picks a nonsingular basis among `candidates` (column vectors of the full
+/// matrix [A -I], m rows): returns the positions in `candidates` kept, and the
+/// rows whose slack completes the basis. Uses a dense full-pivoting LU, so it
+/// is meant for m up to a few thousand; returns false above `max_rows`.
+bool select_independent(int m, const std::vector<SparseColumn>& candidates, int max_rows,
+                        std::vector<int>& kept, std::vector<int>& slack_rows);
+
+}  // namespace exsched::mip::detail

@@ -1,0 +1,112 @@
+#pragma once
+// The state shared by the dual and the primal simplex: the model in the
+// computational form  [A -I] (x, r) = 0  with bounds on x (columns) and on
+// r = A x (rows), the basis, the values and reduced costs, the factorisation.
+//
+// Variables 0..n-1 are the columns, n..n+m-1 the row slacks r (their matrix
+// column is -e_i, so the all-slack basis is -I). Every variable has bounds,
+// possibly infinite; `work_lb`/`work_ub` are the bounds the current phase
+// uses (the true ones except in the dual phase 1, which boxes them).
+#include <chrono>
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "exsched/mip/lp_model.hpp"
+#include "exsched/mip/lp_solver.hpp"
+#include "lp/basis_factor.hpp"
+
+namespace exsched::mip::detail {
+
+/// How a simplex run (one phase) ended.
+enum class RunResult { done, infeasible, unbounded, iteration_limit, time_limit, numerical };
+
+class SimplexState {
+ public:
+  SimplexState(const LpModel& model, const LpOptions& options);
+
+  // --- dimensions and data -------------------------------------------------
+  int n = 0;  // columns
+  int m = 0;  // rows
+  int total() const { return n + m; }
+  LpModel model;
+  LpOptions opt;
+  std::vector<int> col_start;      // CSC copy of A
+  std::vector<Entry> col_entries;
+  std::vector<double> lb, ub;      // true bounds, size n+m
+  std::vector<double> work_lb, work_ub;
+  std::vector<double> cost;        // true costs, size n+m (slacks 0)
+  std::vector<double> work_cost;   // cost + perturbation + shifts
+
+  // --- basis -----------------------------------------------------------------
+  std::vector<VarStatus> status;  // size n+m
+  std::vector<int> head;          // basis position -> variable
+  std::vector<int> pos;           // variable -> basis position, -1 when nonbasic
+  std::vector<double> x;          // values, size n+m
+  std::vector<double> d;          // reduced costs for work_cost, 0 for basic
+  std::vector<double> dse;        // dual steepest-edge weights per position
+  BasisFactor factor;
+  bool need_refactor = true;
+  bool perturbed = false;
+
+  // --- counters and limits ---------------------------------------------------
+  std::int64_t iterations = 0;       // in the current solve() call
+  std::int64_t primal_iterations = 0;  // of those, by the primal simplex
+  std::int64_t total_iterations = 0;
+  std::int64_t factorizations = 0;
+  std::int64_t iteration_cap = -1;   // iterations allowed in this call, -1 none
+  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
+  std::mt19937_64 rng;
+
+  // --- operations ------------------------------------------------------------
+  bool is_fixed(int j) const { return work_lb[static_cast<std::size_t>(j)] == work_ub[static_cast<std::size_t>(j)]; }
+  bool is_boxed(int j) const;
+  /// v += scale * (column j of [A -I]).
+  void add_column(int j, double scale, std::vector<double>& v) const;
+  /// (column j of [A -I])^T v.
+  double dot_column(int j, const std::vector<double>& v) const;
+  SparseColumn column(int j) const;
+
+  /// Sets x_j of a nonbasic variable from its status and work bounds, first
+  /// correcting a status that names an infinite bound.
+  void place_nonbasic(int j);
+  /// Fresh LU of the basis in `head`; repairs a singular basis with slacks.
+  /// Returns false only when no nonsingular basis could be made.
+  bool refactor();
+  /// Installs the basis given by `wanted` (one status per variable; missing
+  /// entries are basic), factorises it and, when it has the wrong size or is
+  /// singular, keeps an independent subset completed with slacks.
+  bool install_basis(std::vector<VarStatus> wanted);
+  /// x_B = B^-1 (-N x_N).
+  void compute_primal();
+  /// d = work_cost - [A -I]^T y with y = B^-T work_cost_B.
+  void compute_dual();
+  /// Largest bound violation of a basic variable (work bounds).
+  double max_primal_infeasibility() const;
+  /// Makes the nonbasic reduced costs sign-correct: flips boxed variables to
+  /// the other bound, and (when shift) shifts the costs of the others by the
+  /// smallest amount. Returns the number of variables still dual infeasible.
+  int repair_dual(bool shift);
+  /// The pivot row alpha_r = rho^T [A -I], computed row-wise from the
+  /// nonzeros of rho into `row` (size n+m, zero on entry); the indices it
+  /// wrote are appended to `touched` (`mark` flags them, zero on entry).
+  /// clear_row() restores the zeros.
+  void pivot_row(const std::vector<double>& rho, std::vector<double>& row, std::vector<int>& touched,
+                 std::vector<char>& mark) const;
+  static void clear_row(std::vector<double>& row, std::vector<int>& touched, std::vector<char>& mark);
+  /// Swaps variable q into basis position r (alpha = B^-1 a_q); the leaving
+  /// variable gets `leaving_status`.
+  void pivot(int r, int q, const std::vector<double>& alpha, VarStatus leaving_status);
+  /// Checks limits every few iterations.
+  bool time_is_up() const { return std::chrono::steady_clock::now() >= deadline; }
+  bool iteration_cap_reached() const { return iteration_cap >= 0 && iterations >= iteration_cap; }
+
+  /// Rebuilds the CSC copy and the per-variable arrays after rows changed.
+  void rebuild_after_rows_changed();
+  /// Installs the all-slack basis (columns at the bound nearest zero).
+  void slack_basis();
+  /// Objective with the true costs.
+  double true_objective() const;
+};
+
+}  // namespace exsched::mip::detail

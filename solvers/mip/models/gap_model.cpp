@@ -1,0 +1,349 @@
+// The gap orienteering MIP: building it from a Problem, and translating
+// between schedules and column vectors. The formulation is in gap_model.hpp.
+#include "exsched/mip/gap_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace exsched::mip {
+
+namespace {
+// Times are sums of rounded doubles; comparisons allow this much.
+constexpr double kTimeEps = 1e-9;
+// Branching priorities: visits first (they decide the objective), then arcs.
+constexpr int kVisitPriority = 2;
+constexpr int kArcPriority = 1;
+
+std::string col_name(const char* prefix, int a, int b = -1000) {
+  std::string s(prefix);
+  auto part = [&s](int v) {
+    s.push_back('_');
+    if (v == GapModel::kStart) s.append("s");
+    else if (v == GapModel::kEnd) s.append("e");
+    else s.append(std::to_string(v));
+  };
+  part(a);
+  if (b != -1000) part(b);
+  return s;
+}
+}  // namespace
+
+std::string GapModel::unsupported_reason(const Problem& p) {
+  if (p.robots.size() != 1) return "the gap MIP models exactly one robot";
+  if (p.has_required())
+    return "the gap MIP takes optional visits only (the pipeline splits a problem with requests into gaps)";
+  const Robot& r = p.robots[0];
+  if (!std::isfinite(r.t_begin) || !std::isfinite(r.t_end)) return "the robot's interval must be finite";
+  for (const Objective& o : p.objectives)
+    if (o.kind == ObjectiveKind::travel_time)
+      return "objective '" + o.name + "' (travel time) is not modelled; the gap MIP maximises reward";
+  return {};
+}
+
+double GapModel::separation(int from, int to) const {
+  const Robot& r = p_->robots[0];
+  double s = 0.0;
+  SiteId a = r.start, b = r.end;
+  if (from >= 0) {
+    const Visit& v = p_->visit(nodes_[static_cast<std::size_t>(from)].visit);
+    s += v.duration;
+    a = v.to;
+  }
+  if (to >= 0) b = p_->visit(nodes_[static_cast<std::size_t>(to)].visit).from;
+  return s + p_->t(a, b);
+}
+
+GapModel::GapModel(const Problem& p, GapFormulation f) : p_(&p), formulation_(f) {
+  const Robot& r = p.robots[0];
+  mip_.name = p.name.empty() ? "gap" : p.name;
+  mip_.objective_scale = -1.0;  // maximise reward = minimise its negation
+  node_of_visit_.assign(p.visits.size(), -1);
+  if (r.t_begin + p.t(r.start, r.end) > r.t_end + kTimeEps) infeasible_ = true;
+
+  // Visits that fit the interval on their own, with their effective window.
+  for (std::size_t i = 0; i < p.visits.size(); ++i) {
+    const Visit& v = p.visits[i];
+    const double e = std::max(v.window_open, r.t_begin + p.t(r.start, v.from));
+    const double l = std::min(v.window_close, r.t_end - v.duration - p.t(v.to, r.end));
+    if (e > l + kTimeEps) continue;
+    const double reward = v.reward.is_constant() ? v.reward.at(e) : v.reward.max_on(e, std::max(e, l));
+    if (reward <= 0.0) continue;
+    node_of_visit_[i] = static_cast<int>(nodes_.size());
+    nodes_.push_back({visit_id(i), reward, e, std::max(e, l), -1, -1, {}});
+  }
+  const int k = static_cast<int>(nodes_.size());
+  for (int i = 0; i < k; ++i) {
+    Node& nd = nodes_[static_cast<std::size_t>(i)];
+    nd.y_col = mip_.add_col(-nd.reward, 0.0, 1.0, true, col_name("y", i), kVisitPriority);
+  }
+  out_arcs_.assign(static_cast<std::size_t>(k), {});
+  in_arcs_.assign(static_cast<std::size_t>(k), {});
+  auto add_arc = [&](int a, int b) {
+    const int col = mip_.add_col(0.0, 0.0, 1.0, true, col_name("x", a, b), kArcPriority);
+    const int id = static_cast<int>(arcs_.size());
+    arcs_.push_back({a, b, col});
+    if (a >= 0) out_arcs_[static_cast<std::size_t>(a)].push_back(id);
+    else start_arcs_.push_back(id);
+    if (b >= 0) in_arcs_[static_cast<std::size_t>(b)].push_back(id);
+    else end_arcs_.push_back(id);
+    return id;
+  };
+  if (!infeasible_) direct_arc_ = add_arc(kStart, kEnd);
+  for (int i = 0; i < k; ++i) add_arc(kStart, i);
+  for (int i = 0; i < k; ++i) {
+    const Node& a = nodes_[static_cast<std::size_t>(i)];
+    const int ga = p.visit(a.visit).mutex;
+    for (int j = 0; j < k; ++j) {
+      if (i == j) continue;
+      const Node& b = nodes_[static_cast<std::size_t>(j)];
+      const int gb = p.visit(b.visit).mutex;
+      if ((ga >= 0 && ga == gb) || a.e + separation(i, j) > b.l + kTimeEps) {
+        ++arcs_eliminated_;
+        continue;
+      }
+      add_arc(i, j);
+    }
+  }
+  for (int i = 0; i < k; ++i) add_arc(i, kEnd);
+  if (f == GapFormulation::big_m) {
+    for (int i = 0; i < k; ++i) {
+      Node& nd = nodes_[static_cast<std::size_t>(i)];
+      nd.t_col = mip_.add_col(0.0, nd.e, nd.l, false, col_name("t", i));
+    }
+  } else {
+    for (Arc& a : arcs_)
+      if (a.from >= 0)
+        a.w_col = mip_.add_col(0.0, 0.0, nodes_[static_cast<std::size_t>(a.from)].l, false, col_name("w", a.from, a.to));
+  }
+
+  for (int i = 0; i < k; ++i) add_reward_segments(i);
+
+  // Leave the start once, reach the end once.
+  std::vector<Entry> row;
+  // (The direct arc start -> end is in both lists.)
+  for (int a : start_arcs_) row.push_back({arcs_[static_cast<std::size_t>(a)].col, 1.0});
+  mip_.lp.add_row(1.0, 1.0, row, "leave_start");
+  row.clear();
+  for (int a : end_arcs_) row.push_back({arcs_[static_cast<std::size_t>(a)].col, 1.0});
+  mip_.lp.add_row(1.0, 1.0, row, "reach_end");
+  // Flow through each visit equals its visit variable.
+  for (int i = 0; i < k; ++i) {
+    const int y = nodes_[static_cast<std::size_t>(i)].y_col;
+    row.assign({{y, -1.0}});
+    for (int a : in_arcs_[static_cast<std::size_t>(i)]) row.push_back({arcs_[static_cast<std::size_t>(a)].col, 1.0});
+    mip_.lp.add_row(0.0, 0.0, row, col_name("in", i));
+    row.assign({{y, -1.0}});
+    for (int a : out_arcs_[static_cast<std::size_t>(i)]) row.push_back({arcs_[static_cast<std::size_t>(a)].col, 1.0});
+    mip_.lp.add_row(0.0, 0.0, row, col_name("out", i));
+  }
+  if (f == GapFormulation::time_flow) add_time_flow_rows();
+  // Time along the arcs between visits, with the tightest big-M; the arcs
+  // from the start and to the end are covered by the bounds e_i and l_i.
+  for (const Arc& a : arcs_) {
+    if (f != GapFormulation::big_m || a.from < 0 || a.to < 0) continue;
+    const Node& u = nodes_[static_cast<std::size_t>(a.from)];
+    const Node& v = nodes_[static_cast<std::size_t>(a.to)];
+    const double s = separation(a.from, a.to);
+    const double big_m = u.l + s - v.e;
+    if (big_m <= 0.0) continue;  // t_v >= t_u + s holds for every t in the boxes
+    // t_v - t_u - M x_uv >= s - M
+    mip_.lp.add_row(s - big_m, kInf, {{v.t_col, 1.0}, {u.t_col, -1.0}, {a.col, -big_m}},
+                    col_name("time", a.from, a.to));
+  }
+  // Arrival bounds aggregated over the arcs into (out of) a visit: at most
+  // one of them is used, and it bounds the start from below (above):
+  //   t_j >= e_j + sum_i (e_i + s_ij - e_j)^+ x_ij,   t_i <= l_i - sum_j (l_i + s_ij - l_j)^+ x_ij.
+  // Valid at every integral point; in the relaxation they tie the times to
+  // the arcs. Added when some window is narrower than the interval allows
+  // (without windows they cost LP time and move no bound).
+  bool windows = false;
+  for (const Node& nd : nodes_) {
+    const Visit& v = p.visit(nd.visit);
+    windows = windows || v.window_open > r.t_begin + p.t(r.start, v.from) + kTimeEps ||
+              v.window_close < r.t_end - v.duration - p.t(v.to, r.end) - kTimeEps;
+  }
+  if (f == GapFormulation::big_m && windows) {
+    for (int j = 0; j < k; ++j) {
+      const Node& v = nodes_[static_cast<std::size_t>(j)];
+      row.assign({{v.t_col, 1.0}});
+      for (int id : in_arcs_[static_cast<std::size_t>(j)]) {
+        const Arc& a = arcs_[static_cast<std::size_t>(id)];
+        if (a.from < 0) continue;
+        const double lift = nodes_[static_cast<std::size_t>(a.from)].e + separation(a.from, j) - v.e;
+        if (lift > kTimeEps) row.push_back({a.col, -lift});
+      }
+      if (row.size() > 1) mip_.lp.add_row(v.e, kInf, row, col_name("early", j));
+      row.assign({{v.t_col, 1.0}});
+      for (int id : out_arcs_[static_cast<std::size_t>(j)]) {
+        const Arc& a = arcs_[static_cast<std::size_t>(id)];
+        if (a.to < 0) continue;
+        const double lift = v.l + separation(j, a.to) - nodes_[static_cast<std::size_t>(a.to)].l;
+        if (lift > kTimeEps) row.push_back({a.col, lift});
+      }
+      if (row.size() > 1) mip_.lp.add_row(-kInf, v.l, row, col_name("late", j));
+    }
+  }
+  // The time budget, the classic orienteering knapsack: the separations
+  // along the route (durations and travel) fit the interval. Implied by the
+  // time variables at integral points, but much stronger in the relaxation.
+  row.clear();
+  for (const Arc& a : arcs_) {
+    const double s = separation(a.from, a.to);
+    if (s > 0.0) row.push_back({a.col, s});
+  }
+  if (!row.empty()) mip_.lp.add_row(-kInf, r.t_end - r.t_begin, row, "budget");
+  // At most one visit per mutex group.
+  std::vector<std::pair<int, int>> groups;  // (group, node)
+  for (int i = 0; i < k; ++i) {
+    const int g = p.visit(nodes_[static_cast<std::size_t>(i)].visit).mutex;
+    if (g >= 0) groups.push_back({g, i});
+  }
+  std::sort(groups.begin(), groups.end());
+  for (std::size_t a = 0; a < groups.size();) {
+    std::size_t b = a;
+    row.clear();
+    while (b < groups.size() && groups[b].first == groups[a].first)
+      row.push_back({nodes_[static_cast<std::size_t>(groups[b++].second)].y_col, 1.0});
+    if (row.size() >= 2) mip_.lp.add_row(-kInf, 1.0, row, "mutex_" + std::to_string(groups[a].first));
+    a = b;
+  }
+}
+
+void GapModel::add_time_flow_rows() {
+  const Robot& r = p_->robots[0];
+  std::vector<Entry> row;
+  // The start of i is carried by the arc it leaves on, inside i's window.
+  for (const Arc& a : arcs_) {
+    if (a.w_col < 0) continue;
+    const Node& u = nodes_[static_cast<std::size_t>(a.from)];
+    mip_.lp.add_row(0.0, kInf, {{a.w_col, 1.0}, {a.col, -u.e}}, col_name("wlo", a.from, a.to));
+    mip_.lp.add_row(-kInf, 0.0, {{a.w_col, 1.0}, {a.col, -u.l}}, col_name("wup", a.from, a.to));
+  }
+  // Arrival at j (from the start or from a visit) is no later than j's start.
+  for (int j = 0; j < static_cast<int>(nodes_.size()); ++j) {
+    row.clear();
+    for (int id : in_arcs_[static_cast<std::size_t>(j)]) {
+      const Arc& a = arcs_[static_cast<std::size_t>(id)];
+      const double s = separation(a.from, j);
+      if (a.from < 0) {
+        row.push_back({a.col, r.t_begin + s});
+      } else {
+        row.push_back({a.w_col, 1.0});
+        row.push_back({a.col, s});
+      }
+    }
+    for (int id : out_arcs_[static_cast<std::size_t>(j)]) row.push_back({arcs_[static_cast<std::size_t>(id)].w_col, -1.0});
+    mip_.lp.add_row(-kInf, 0.0, row, col_name("arrive", j));
+  }
+}
+
+std::optional<std::vector<double>> GapModel::encode(const Schedule& s) const {
+  if (infeasible_ || s.routes.size() != 1) return std::nullopt;
+  const Robot& r = p_->robots[0];
+  std::vector<int> seq;
+  std::vector<double> given;  // the schedule's start of each kept visit
+  for (const ScheduledVisit& sv : s.routes[0].visits) {
+    if (idx(sv.visit) >= node_of_visit_.size()) return std::nullopt;
+    const int nd = node_of_visit_[idx(sv.visit)];
+    if (nd >= 0) seq.push_back(nd), given.push_back(sv.start);
+  }
+  // Earliest starts along the kept visits (dropping visits may only make
+  // arrivals earlier when travel obeys the triangle inequality; check it).
+  std::vector<double> x(static_cast<std::size_t>(mip_.lp.num_cols()), 0.0);
+  for (const Node& nd : nodes_)
+    if (nd.t_col >= 0) x[static_cast<std::size_t>(nd.t_col)] = nd.e;
+  double t = r.t_begin;
+  int prev = kStart;
+  auto arc_of = [&](int a, int b) -> const Arc* {
+    const auto& list = a >= 0 ? out_arcs_[static_cast<std::size_t>(a)] : start_arcs_;
+    for (int id : list)
+      if (arcs_[static_cast<std::size_t>(id)].to == b) return &arcs_[static_cast<std::size_t>(id)];
+    return nullptr;
+  };
+  // Marks arc prev -> next used; time_flow carries prev's start on it.
+  auto use = [&](int a, int b, double start_of_a) -> bool {
+    const Arc* arc = arc_of(a, b);
+    if (!arc) return false;
+    x[static_cast<std::size_t>(arc->col)] = 1.0;
+    if (arc->w_col >= 0) x[static_cast<std::size_t>(arc->w_col)] = start_of_a;
+    return true;
+  };
+  std::vector<char> seen(nodes_.size(), 0);
+  for (std::size_t q = 0; q < seq.size(); ++q) {
+    const int nd = seq[q];
+    const Node& n = nodes_[static_cast<std::size_t>(nd)];
+    if (seen[static_cast<std::size_t>(nd)]) return std::nullopt;
+    seen[static_cast<std::size_t>(nd)] = 1;
+    double start = std::max(n.e, (prev == kStart ? r.t_begin : t) + separation(prev, nd));
+    if (start > n.l + kTimeEps) return std::nullopt;
+    // A visit with a time-dependent reward keeps the schedule's (later) start.
+    if (!n.segments.empty() && given[q] > start && given[q] <= n.l) start = given[q];
+    if (!use(prev, nd, t)) return std::nullopt;
+    x[static_cast<std::size_t>(n.y_col)] = 1.0;
+    if (!n.segments.empty()) {
+      const Segment* on = &n.segments.back();
+      for (const Segment& sg : n.segments)
+        if (start <= sg.t1 + kTimeEps) {
+          on = &sg;
+          break;
+        }
+      x[static_cast<std::size_t>(on->z_col)] = 1.0;
+      x[static_cast<std::size_t>(on->u_col)] = std::clamp(start, on->t0, on->t1);
+    }
+    if (n.t_col >= 0) x[static_cast<std::size_t>(n.t_col)] = std::min(start, n.l);
+    t = std::min(start, n.l);
+    prev = nd;
+  }
+  if (!use(prev, kEnd, t)) return std::nullopt;
+  return x;
+}
+
+std::optional<Schedule> GapModel::decode(const std::vector<double>& x) const {
+  if (infeasible_) return std::nullopt;
+  const Robot& r = p_->robots[0];
+  Schedule s;
+  s.routes.resize(1);
+  std::vector<char> seen(nodes_.size(), 0);
+  int at = kStart;
+  Time free_at = r.t_begin;
+  SiteId here = r.start;
+  for (std::size_t steps = 0; steps <= nodes_.size() + 1; ++steps) {
+    const auto& list = at >= 0 ? out_arcs_[static_cast<std::size_t>(at)] : start_arcs_;
+    int next = kEnd;
+    for (int id : list)
+      if (x[static_cast<std::size_t>(arcs_[static_cast<std::size_t>(id)].col)] > 0.5) next = arcs_[static_cast<std::size_t>(id)].to;
+    if (next == kEnd) break;
+    if (seen[static_cast<std::size_t>(next)]) return std::nullopt;
+    seen[static_cast<std::size_t>(next)] = 1;
+    const Node& nd = nodes_[static_cast<std::size_t>(next)];
+    const Visit& v = p_->visit(nd.visit);
+    // The checker's own rule: start no earlier than the window and the arrival;
+    // a time-dependent reward starts at the solution's time when that is later.
+    Time start = std::max(v.window_open, free_at + p_->t(here, v.from));
+    if (start > v.window_close + kTimeEps) return std::nullopt;
+    if (!nd.segments.empty()) start = std::max(start, std::min(start_value(next, x), v.window_close));
+    s.routes[0].visits.push_back({nodes_[static_cast<std::size_t>(next)].visit, start});
+    free_at = start + v.duration;
+    here = v.to;
+    at = next;
+  }
+  if (free_at + p_->t(here, r.end) > r.t_end + kTimeEps) return std::nullopt;
+  for (std::size_t i = 0; i < nodes_.size(); ++i)
+    if (!seen[i] && x[static_cast<std::size_t>(nodes_[i].y_col)] > 0.5) return std::nullopt;
+  return s;
+}
+
+double GapModel::reward_of(const std::vector<double>& x) const {
+  // Evaluated on the decoded schedule, as the checker does.
+  if (const auto sched = decode(x)) {
+    double sum = 0.0;
+    for (const ScheduledVisit& sv : sched->routes[0].visits) sum += p_->visit(sv.visit).reward.at(sv.start);
+    return sum;
+  }
+  double sum = 0.0;
+  for (const Node& nd : nodes_)
+    if (x[static_cast<std::size_t>(nd.y_col)] > 0.5) sum += nd.reward;
+  return sum;
+}
+
+}  // namespace exsched::mip

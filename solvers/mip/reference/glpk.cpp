@@ -1,0 +1,210 @@
+// GLPK on our models: the LP relaxation through glp_simplex (the LP tests'
+// reference) and the MIP through glp_intopt (the `glpk` backend).
+#include <glpk.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <memory>
+
+#include "exsched/mip/reference.hpp"
+
+namespace exsched::mip {
+
+const char* to_string(MipStatus s) {
+  switch (s) {
+    case MipStatus::optimal: return "optimal";
+    case MipStatus::infeasible: return "infeasible";
+    case MipStatus::unbounded: return "unbounded";
+    case MipStatus::time_limit: return "time_limit";
+    case MipStatus::node_limit: return "node_limit";
+    case MipStatus::error: return "error";
+  }
+  return "?";
+}
+
+double max_integrality_violation(const MipModel& model, const std::vector<double>& x) {
+  double v = 0.0;
+  for (std::size_t j = 0; j < model.integer.size(); ++j)
+    if (model.integer[j]) v = std::max(v, std::abs(x[j] - std::round(x[j])));
+  return v;
+}
+
+namespace {
+
+struct ProbDeleter {
+  void operator()(glp_prob* p) const { glp_delete_prob(p); }
+};
+using Prob = std::unique_ptr<glp_prob, ProbDeleter>;
+
+int bound_type(double lb, double ub) {
+  const bool l = std::isfinite(lb), u = std::isfinite(ub);
+  if (l && u) return lb == ub ? GLP_FX : GLP_DB;
+  if (l) return GLP_LO;
+  if (u) return GLP_UP;
+  return GLP_FR;
+}
+double fin(double v) { return std::isfinite(v) ? v : 0.0; }
+
+Prob load(const LpModel& lp) {
+  glp_term_out(GLP_OFF);
+  Prob p(glp_create_prob());
+  glp_set_obj_dir(p.get(), GLP_MIN);
+  const int n = lp.num_cols(), m = lp.num_rows();
+  if (m > 0) glp_add_rows(p.get(), m);
+  if (n > 0) glp_add_cols(p.get(), n);
+  glp_set_obj_coef(p.get(), 0, lp.offset());
+  for (int j = 0; j < n; ++j) {
+    glp_set_col_bnds(p.get(), j + 1, bound_type(lp.col_lb(j), lp.col_ub(j)), fin(lp.col_lb(j)), fin(lp.col_ub(j)));
+    glp_set_obj_coef(p.get(), j + 1, lp.cost(j));
+  }
+  std::vector<int> ia{0}, ja{0};
+  std::vector<double> ar{0.0};
+  for (int i = 0; i < m; ++i) {
+    glp_set_row_bnds(p.get(), i + 1, bound_type(lp.row_lb(i), lp.row_ub(i)), fin(lp.row_lb(i)), fin(lp.row_ub(i)));
+    for (const Entry& e : lp.row(i)) {
+      ia.push_back(i + 1);
+      ja.push_back(e.index + 1);
+      ar.push_back(e.value);
+    }
+  }
+  glp_load_matrix(p.get(), static_cast<int>(ia.size()) - 1, ia.data(), ja.data(), ar.data());
+  return p;
+}
+
+struct Callback {
+  const std::vector<double>* start = nullptr;
+  bool start_given = false;
+  double bound = -kInf;
+  bool bound_known = false;
+  std::int64_t nodes = 0;
+  int n = 0;
+};
+
+void callback(glp_tree* tree, void* info) {
+  auto* cb = static_cast<Callback*>(info);
+  int active = 0, current = 0, total = 0;
+  glp_ios_tree_size(tree, &active, &current, &total);
+  cb->nodes = total;
+  const int best = glp_ios_best_node(tree);
+  if (best != 0) {
+    cb->bound = glp_ios_node_bound(tree, best);
+    cb->bound_known = true;
+  }
+  if (glp_ios_reason(tree) == GLP_IHEUR && cb->start && !cb->start_given) {
+    cb->start_given = true;
+    std::vector<double> x(static_cast<std::size_t>(cb->n) + 1);
+    std::copy(cb->start->begin(), cb->start->end(), x.begin() + 1);
+    glp_ios_heur_sol(tree, x.data());
+  }
+}
+
+}  // namespace
+
+MipResult glpk_solve_lp(const LpModel& lp) {
+  MipResult r;
+  Prob p = load(lp);
+  glp_smcp parm;
+  glp_init_smcp(&parm);
+  parm.msg_lev = GLP_MSG_OFF;
+  parm.presolve = GLP_OFF;
+  const int ret = glp_simplex(p.get(), &parm);
+  if (ret != 0) {
+    r.message = "glp_simplex returned " + std::to_string(ret);
+    return r;
+  }
+  switch (glp_get_status(p.get())) {
+    case GLP_OPT: r.status = MipStatus::optimal; break;
+    case GLP_NOFEAS: r.status = MipStatus::infeasible; break;
+    case GLP_UNBND: r.status = MipStatus::unbounded; break;
+    default: r.message = "glp_simplex ended undecided"; return r;
+  }
+  if (r.status == MipStatus::optimal) {
+    r.has_solution = true;
+    r.objective = glp_get_obj_val(p.get());
+    r.x.resize(static_cast<std::size_t>(lp.num_cols()));
+    for (int j = 0; j < lp.num_cols(); ++j) r.x[static_cast<std::size_t>(j)] = glp_get_col_prim(p.get(), j + 1);
+  }
+  return r;
+}
+
+MipResult glpk_solve_mip(const MipModel& model, const ReferenceOptions& options) {
+  MipResult r;
+  const auto t0 = std::chrono::steady_clock::now();
+  Prob p = load(model.lp);
+  for (int j = 0; j < model.lp.num_cols(); ++j)
+    if (model.integer[static_cast<std::size_t>(j)]) glp_set_col_kind(p.get(), j + 1, GLP_IV);
+  Callback cb;
+  cb.n = model.lp.num_cols();
+  if (options.incumbent) cb.start = &*options.incumbent;
+  // The MIP presolver would hand the callback a transformed problem, where
+  // our start is meaningless: solve the relaxation first and keep it off.
+  glp_smcp lp_parm;
+  glp_init_smcp(&lp_parm);
+  lp_parm.msg_lev = GLP_MSG_OFF;
+  if (std::isfinite(options.time_limit_s))
+    lp_parm.tm_lim = static_cast<int>(std::clamp(options.time_limit_s * 1000.0, 1.0, 2e9));
+  const int lp_ret = glp_simplex(p.get(), &lp_parm);
+  if (lp_ret == GLP_ETMLIM) {
+    r.status = MipStatus::time_limit;
+    r.bound = model.lp.box_bound();
+    return r;
+  }
+  if (lp_ret != 0) {
+    r.message = "glp_simplex on the relaxation returned " + std::to_string(lp_ret);
+    return r;
+  }
+  if (glp_get_status(p.get()) == GLP_NOFEAS) {
+    r.status = MipStatus::infeasible;
+    return r;
+  }
+  if (glp_get_status(p.get()) == GLP_UNBND) {
+    r.status = MipStatus::unbounded;
+    return r;
+  }
+  // The relaxation's optimum bounds the MIP until the tree gives a better one.
+  const double root_bound = glp_get_obj_val(p.get());
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  glp_iocp parm;
+  glp_init_iocp(&parm);
+  parm.msg_lev = GLP_MSG_OFF;
+  parm.presolve = GLP_OFF;
+  parm.mip_gap = options.relative_gap;
+  if (std::isfinite(options.time_limit_s))
+    parm.tm_lim = static_cast<int>(std::clamp((options.time_limit_s - elapsed) * 1000.0, 1.0, 2e9));
+  parm.cb_func = callback;
+  parm.cb_info = &cb;
+  const int ret = glp_intopt(p.get(), &parm);
+  r.nodes = cb.nodes;
+  const int st = glp_mip_status(p.get());
+  if (st == GLP_OPT || st == GLP_FEAS) {
+    r.has_solution = true;
+    r.objective = glp_mip_obj_val(p.get());
+    r.x.resize(static_cast<std::size_t>(model.lp.num_cols()));
+    for (int j = 0; j < model.lp.num_cols(); ++j) r.x[static_cast<std::size_t>(j)] = glp_mip_col_val(p.get(), j + 1);
+  }
+  if (ret == 0 && st == GLP_OPT) {
+    r.status = MipStatus::optimal;
+    r.bound = r.objective;
+  } else if ((ret == 0 && st == GLP_NOFEAS) || ret == GLP_ENOPFS) {
+    r.status = MipStatus::infeasible;
+  } else if (ret == GLP_ENODFS) {
+    r.status = MipStatus::unbounded;
+  } else if (ret == GLP_ETMLIM || ret == GLP_ESTOP) {
+    r.status = MipStatus::time_limit;
+    r.bound = cb.bound_known ? std::max(cb.bound, root_bound) : root_bound;
+  } else if (ret == GLP_EMIPGAP) {
+    r.status = MipStatus::optimal;
+    r.bound = cb.bound_known ? cb.bound : r.objective;
+  } else {
+    r.status = MipStatus::error;
+    r.message = "glp_intopt returned " + std::to_string(ret);
+  }
+  // Stopped before any bound was known: the box bound still holds.
+  if ((r.status == MipStatus::time_limit || r.status == MipStatus::node_limit) && !std::isfinite(r.bound))
+    r.bound = model.lp.box_bound();
+  return r;
+}
+
+}  // namespace exsched::mip

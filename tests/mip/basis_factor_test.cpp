@@ -1,0 +1,94 @@
+// BasisFactor: dense (Eigen) and sparse (KLU) LU with product-form updates
+// solve B x = b and B' y = c after many column replacements; singular bases
+// are reported; select_independent() completes a deficient basis.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <random>
+
+#include "lp/basis_factor.hpp"
+
+namespace exsched::mip::detail {
+namespace {
+
+std::vector<SparseColumn> random_columns(std::mt19937_64& rng, int m, int count) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<SparseColumn> cols(static_cast<std::size_t>(count));
+  for (int j = 0; j < count; ++j) {
+    // A strong diagonal-like entry keeps the matrices comfortably nonsingular.
+    cols[static_cast<std::size_t>(j)].push_back({j % m, 4.0 + u(rng)});
+    for (int i = 0; i < m; ++i)
+      if (i != j % m && rng() % 5 == 0) cols[static_cast<std::size_t>(j)].push_back({i, u(rng)});
+  }
+  return cols;
+}
+
+Eigen::MatrixXd dense(int m, const std::vector<SparseColumn>& cols) {
+  Eigen::MatrixXd b = Eigen::MatrixXd::Zero(m, m);
+  for (int j = 0; j < m; ++j)
+    for (const Entry& e : cols[static_cast<std::size_t>(j)]) b(e.index, j) += e.value;
+  return b;
+}
+
+void expect_solves(const BasisFactor& f, const Eigen::MatrixXd& b, std::mt19937_64& rng) {
+  const auto m = static_cast<int>(b.rows());
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<double> rhs(static_cast<std::size_t>(m));
+  for (double& v : rhs) v = u(rng);
+  std::vector<double> x = rhs, y = rhs;
+  f.ftran(x);
+  f.btran(y);
+  const Eigen::Map<const Eigen::VectorXd> r(rhs.data(), m), xv(x.data(), m), yv(y.data(), m);
+  EXPECT_LT((b * xv - r).norm(), 1e-9 * (1.0 + r.norm()));
+  EXPECT_LT((b.transpose() * yv - r).norm(), 1e-9 * (1.0 + r.norm()));
+}
+
+TEST(BasisFactor, DenseAndSparseStayExactThroughThirtyUpdates) {
+  for (FactorKind kind : {FactorKind::dense, FactorKind::sparse}) {
+    for (int m : {1, 7, 40, 120}) {
+      std::mt19937_64 rng(static_cast<std::uint64_t>(m) * 31 + static_cast<std::uint64_t>(kind));
+      auto cols = random_columns(rng, m, m);
+      BasisFactor f;
+      ASSERT_TRUE(f.factor(m, cols, kind, 64));
+      EXPECT_EQ(f.is_sparse(), kind == FactorKind::sparse);
+      for (int k = 0; k < 30; ++k) {
+        // Replace a column: alpha = B^-1 a_new, then the eta update.
+        auto fresh = random_columns(rng, m, m);
+        const int p = static_cast<int>(rng() % static_cast<std::uint64_t>(m));
+        SparseColumn a = fresh[static_cast<std::size_t>(p)];
+        std::vector<double> alpha(static_cast<std::size_t>(m), 0.0);
+        for (const Entry& e : a) alpha[static_cast<std::size_t>(e.index)] += e.value;
+        f.ftran(alpha);
+        if (!f.update(p, alpha)) continue;  // a pivot too small to trust
+        cols[static_cast<std::size_t>(p)] = a;
+        expect_solves(f, dense(m, cols), rng);
+      }
+      EXPECT_GT(f.num_updates(), 0);
+    }
+  }
+}
+
+TEST(BasisFactor, SingularBasisIsReportedAndRepaired) {
+  const int m = 6;
+  std::mt19937_64 rng(5);
+  auto cols = random_columns(rng, m, m);
+  cols[4] = cols[1];  // two equal columns
+  for (FactorKind kind : {FactorKind::dense, FactorKind::sparse}) {
+    BasisFactor f;
+    EXPECT_FALSE(f.factor(m, cols, kind, 64));
+  }
+  std::vector<int> kept, slack_rows;
+  ASSERT_TRUE(select_independent(m, cols, 100, kept, slack_rows));
+  EXPECT_EQ(kept.size() + slack_rows.size(), static_cast<std::size_t>(m));
+  EXPECT_EQ(kept.size(), 5u);
+  // The kept columns with the slacks (-e_i) of the other rows: nonsingular.
+  std::vector<SparseColumn> repaired;
+  for (int p : kept) repaired.push_back(cols[static_cast<std::size_t>(p)]);
+  for (int r : slack_rows) repaired.push_back({{r, -1.0}});
+  BasisFactor f;
+  EXPECT_TRUE(f.factor(m, repaired, FactorKind::dense, 64));
+  EXPECT_FALSE(select_independent(m, cols, 3, kept, slack_rows));  // above the size limit
+}
+
+}  // namespace
+}  // namespace exsched::mip::detail

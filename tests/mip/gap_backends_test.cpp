@@ -1,0 +1,264 @@
+// The three exact gap backends (`mip`, `cbc`, `glpk`) on the same seeded gap
+// models: the same optimal objective, checker-valid schedules, infeasible
+// gaps reported infeasible, and time-limited runs that keep a valid
+// incumbent and a valid bound.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "exsched/problem/check.hpp"
+#include "exsched/solvers/registry.hpp"
+#include "random_gap.hpp"
+
+namespace exsched::mip {
+namespace {
+
+using testing::GapShape;
+using testing::random_gap;
+
+const char* const kExact[] = {"mip", "cbc", "glpk"};
+
+Result run(const std::string& backend, const Problem& p, double time_limit = 60.0,
+           std::uint64_t seed = 1) {
+  SolveOptions o;
+  o.time_limit_s = time_limit;
+  o.seed = seed;
+  return make_gap_solver(backend)->solve(p, o);
+}
+
+// Valid per the checker, and the reported objective is the recomputed one.
+void expect_valid(const Problem& p, const Result& r) {
+  ASSERT_TRUE(has_schedule(r)) << r.backend << ": " << to_string(r.status) << " " << r.message;
+  const CheckReport rep = check(p, r.schedule);
+  ASSERT_TRUE(rep.valid()) << r.backend << ": " << rep.violations.front().message;
+  ASSERT_EQ(rep.objective.size(), r.objective.size());
+  for (std::size_t i = 0; i < rep.objective.size(); ++i) EXPECT_NEAR(rep.objective[i], r.objective[i], 1e-9);
+}
+
+GapShape shape_of(int k) {
+  GapShape g;
+  g.visits = 3 + k % 8;                  // 3 .. 10 visits
+  g.windows = k % 4 != 1;
+  g.mutex = k % 3 != 2;
+  g.traversals = k % 5 < 3;
+  g.integer_rewards = k % 2 == 0;
+  g.same_end = k % 7 == 0;
+  g.budget = 80.0 + 10.0 * (k % 9);
+  return g;
+}
+
+// 240 gaps with mutexes, windows, traversals: the three agree to 1e-6.
+TEST(GapBackends, MipCbcGlpkAgreeOn240SeededGaps) {
+  int nontrivial = 0;
+  for (int k = 0; k < 240; ++k) {
+    const Problem p = random_gap(10'000 + static_cast<std::uint64_t>(k), shape_of(k));
+    SCOPED_TRACE(p.name);
+    double value[3];
+    for (int b = 0; b < 3; ++b) {
+      const Result r = run(kExact[b], p);
+      ASSERT_EQ(r.status, Status::optimal) << kExact[b] << ": " << r.message;
+      expect_valid(p, r);
+      value[b] = r.objective.at(0);
+      ASSERT_TRUE(r.bound.has_value());
+      EXPECT_NEAR(*r.bound, value[b], 1e-6 * std::max(1.0, value[b]));
+    }
+    EXPECT_NEAR(value[0], value[1], 1e-6 * std::max(1.0, value[1]));
+    EXPECT_NEAR(value[0], value[2], 1e-6 * std::max(1.0, value[2]));
+    if (value[0] > 0) ++nontrivial;
+  }
+  EXPECT_GE(nontrivial, 200);  // most gaps have something worth doing
+}
+
+// OPTW-like: depot start = end, point visits with windows, 12 to 20 visits.
+TEST(GapBackends, MipCbcGlpkAgreeOnOptwLikeInstancesUpTo20Visits) {
+  for (int k = 0; k < 30; ++k) {
+    GapShape g;
+    g.visits = 12 + k % 9;
+    g.mutex = false;
+    g.traversals = false;
+    g.same_end = true;
+    g.budget = 70.0 + 2.0 * (k % 10);
+    const Problem p = random_gap(20'000 + static_cast<std::uint64_t>(k), g);
+    SCOPED_TRACE(p.name);
+    double value[3];
+    for (int b = 0; b < 3; ++b) {
+      const Result r = run(kExact[b], p);
+      ASSERT_EQ(r.status, Status::optimal) << kExact[b] << ": " << r.message;
+      expect_valid(p, r);
+      value[b] = r.objective.at(0);
+    }
+    EXPECT_NEAR(value[0], value[1], 1e-6 * std::max(1.0, value[1]));
+    EXPECT_NEAR(value[0], value[2], 1e-6 * std::max(1.0, value[2]));
+  }
+}
+
+// validate() rejects such a gap, so a pipeline never makes one; the backends
+// still answer it with a proof rather than a crash or a bogus schedule.
+TEST(GapBackends, GapTooShortToReachTheEndIsInfeasible) {
+  int tested = 0;
+  for (int k = 0; k < 12; ++k) {
+    GapShape g = shape_of(k);
+    Problem p = random_gap(30'000 + static_cast<std::uint64_t>(k), g);
+    // Start and end far apart, interval shorter than the trip.
+    p.robots[0].t_end = p.robots[0].t_begin + 0.5 * p.t(p.robots[0].start, p.robots[0].end);
+    if (p.t(p.robots[0].start, p.robots[0].end) <= 0.0) continue;
+    for (const char* b : kExact) {
+      const Result r = run(b, p);
+      EXPECT_EQ(r.status, Status::infeasible) << b << " on " << p.name << ": " << r.message;
+      EXPECT_FALSE(has_schedule(r));
+    }
+    ++tested;
+  }
+  EXPECT_GE(tested, 10);
+}
+
+// A search stopped by the time limit keeps a checker-valid incumbent and a
+// bound no better than the optimum (for a maximisation: not below it).
+TEST(GapBackends, TimeLimitedRunKeepsValidIncumbentAndBound) {
+  GapShape g;  // a pure orienteering gap (no windows): hard enough for 0.05 s
+  g.visits = 34;
+  g.budget = 200.0;
+  g.windows = false;
+  const Problem p = random_gap(424242, g);
+  const Result exact = run("mip", p, 120.0);
+  ASSERT_EQ(exact.status, Status::optimal) << exact.message;
+  const double optimum = exact.objective.at(0);
+  for (const char* b : kExact) {
+    const Result r = run(b, p, 0.05);
+    SCOPED_TRACE(b);
+    if (r.status == Status::optimal && std::string(b) != "mip") {  // a reference solver was fast
+      EXPECT_NEAR(r.objective.at(0), optimum, 1e-6);
+      continue;
+    }
+    ASSERT_EQ(r.status, Status::time_limit) << r.message;
+    expect_valid(p, r);
+    EXPECT_LE(r.objective.at(0), optimum + 1e-6);
+    ASSERT_TRUE(r.bound.has_value());
+    EXPECT_GE(*r.bound, optimum - 1e-6);
+    EXPECT_LT(r.wall_time_s, 1.0);
+  }
+  // Our node limit stops the same way.
+  SolveOptions o;
+  o.node_limit = 3;
+  const Result r = make_gap_solver("mip")->solve(p, o);
+  if (r.status != Status::optimal) {
+    ASSERT_EQ(r.status, Status::node_limit);
+    expect_valid(p, r);
+    ASSERT_TRUE(r.bound.has_value());
+    EXPECT_GE(*r.bound, optimum - 1e-6);
+  }
+}
+
+TEST(GapBackends, SameSeedGivesTheSameSchedule) {
+  const Problem p = random_gap(777, shape_of(5));
+  for (const char* b : kExact) {
+    const Result a = run(b, p, 60.0, 9), c = run(b, p, 60.0, 9);
+    EXPECT_EQ(a.schedule, c.schedule) << b;
+  }
+}
+
+TEST(GapBackends, UnsupportedProblemsSaySo) {
+  Problem p = random_gap(5, shape_of(3));
+  Problem with_request = p;
+  with_request.visits[0].required = true;
+  Problem travel = p;
+  travel.objectives = {{ObjectiveKind::travel_time, "travel"}};
+  for (const char* b : kExact) {
+    const Result r1 = run(b, with_request);
+    EXPECT_EQ(r1.status, Status::unsupported) << b;
+    EXPECT_NE(r1.message.find("optional visits only"), std::string::npos) << r1.message;
+    EXPECT_EQ(run(b, travel).status, Status::unsupported) << b;
+  }
+}
+
+// A reward that grows with the start time: the exact model waits for it.
+TEST(GapBackends, TimeDependentRewardWaitsForTheBestStart) {
+  Problem p = random_gap(8, shape_of(0));
+  p.visits.resize(1);
+  p.visits[0].mutex = -1;
+  p.visits[0].window_open = -kInfTime;
+  p.visits[0].window_close = kInfTime;
+  p.visits[0].reward = Reward::piecewise({{0.0, 1.0}, {40.0, 9.0}, {60.0, 2.0}});
+  p.robots[0].t_end = 200.0;
+  const Visit& v = p.visits[0];
+  const double latest = p.robots[0].t_end - v.duration - p.t(v.to, p.robots[0].end);
+  const double earliest = p.t(p.robots[0].start, v.from);
+  ASSERT_GT(latest, 40.0);
+  ASSERT_LT(earliest, 40.0);
+  for (const char* b : kExact) {
+    const Result r = run(b, p);
+    SCOPED_TRACE(b);
+    ASSERT_EQ(r.status, Status::optimal) << r.message;
+    expect_valid(p, r);
+    ASSERT_EQ(r.schedule.routes[0].visits.size(), 1u);
+    EXPECT_NEAR(r.schedule.routes[0].visits[0].start, 40.0, 1e-6);  // the peak
+    EXPECT_NEAR(r.objective.at(0), 9.0, 1e-6);
+  }
+}
+
+// Piecewise-linear rewards (the office world's sampled Eq. 5 kind): the three
+// agree on 40 gaps, and every schedule's reward is the checker's.
+TEST(GapBackends, MipCbcGlpkAgreeWithTimeDependentRewards) {
+  for (int k = 0; k < 40; ++k) {
+    GapShape g = shape_of(k);
+    g.visits = 3 + k % 6;
+    Problem p = random_gap(40'000 + static_cast<std::uint64_t>(k), g);
+    std::mt19937_64 rng(static_cast<std::uint64_t>(k));
+    for (Visit& v : p.visits) {
+      std::vector<Reward::Point> pts;
+      for (double t = 0; t <= p.robots[0].t_end; t += 10.0 + static_cast<double>(rng() % 20))
+        pts.push_back({t, static_cast<double>(rng() % 10)});
+      v.reward = Reward::piecewise(pts);
+    }
+    SCOPED_TRACE(p.name);
+    double value[3];
+    for (int b = 0; b < 3; ++b) {
+      const Result r = run(kExact[b], p);
+      ASSERT_EQ(r.status, Status::optimal) << kExact[b] << ": " << r.message;
+      expect_valid(p, r);
+      value[b] = r.objective.at(0);
+    }
+    EXPECT_NEAR(value[0], value[1], 1e-6 * std::max(1.0, value[1]));
+    EXPECT_NEAR(value[0], value[2], 1e-6 * std::max(1.0, value[2]));
+  }
+}
+
+// The time-flow formulation is the same problem: same optima as big-M, for
+// constant and for time-dependent rewards, through ours and through CBC.
+TEST(GapBackends, TimeFlowFormulationHasTheSameOptima) {
+  for (int k = 0; k < 30; ++k) {
+    GapShape g = shape_of(k);
+    g.visits = 3 + k % 7;
+    Problem p = random_gap(50'000 + static_cast<std::uint64_t>(k), g);
+    if (k % 2)
+      for (Visit& v : p.visits) v.reward = Reward::piecewise({{0.0, 2.0}, {50.0, 7.0}, {100.0, 1.0}});
+    SCOPED_TRACE(p.name);
+    const Result ref = run("mip", p);
+    ASSERT_EQ(ref.status, Status::optimal) << ref.message;
+    for (const char* b : {"mip", "cbc"}) {
+      SolveOptions o;
+      o.params["formulation"] = "time-flow";
+      const Result r = make_gap_solver(b)->solve(p, o);
+      ASSERT_EQ(r.status, Status::optimal) << b << ": " << r.message;
+      expect_valid(p, r);
+      EXPECT_NEAR(r.objective.at(0), ref.objective.at(0), 1e-6 * std::max(1.0, ref.objective.at(0))) << b;
+    }
+  }
+}
+
+TEST(GapBackends, CallerIncumbentIsUsedAndNeverLost) {
+  const Problem p = random_gap(99, shape_of(6));
+  const Result best = run("mip", p);
+  ASSERT_EQ(best.status, Status::optimal);
+  SolveOptions o;
+  o.incumbent = best.schedule;
+  o.node_limit = 0;  // no node at all: the incumbent is all there is
+  o.params["primal-start"] = "none";
+  const Result r = make_gap_solver("mip")->solve(p, o);
+  expect_valid(p, r);
+  EXPECT_NEAR(r.objective.at(0), best.objective.at(0), 1e-9);
+}
+
+}  // namespace
+}  // namespace exsched::mip

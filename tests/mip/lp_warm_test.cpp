@@ -1,0 +1,137 @@
+// Warm starts: after bound changes, added rows, removed rows and an installed
+// basis, the re-solve agrees with a cold solve of the modified LP (and GLPK).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "exsched/mip/lp_solver.hpp"
+#include "exsched/mip/reference.hpp"
+#include "random_lp.hpp"
+
+namespace exsched::mip {
+namespace {
+
+using testing::LpFlavour;
+using testing::random_lp;
+
+bool close(double a, double b, double rel = 1e-7) {
+  return std::abs(a - b) <= rel * std::max({1.0, std::abs(a), std::abs(b)});
+}
+
+// Solves `lp` cold in a fresh solver and with GLPK; the two must agree, and
+// `warm` (already solved) must agree with them.
+void expect_same_as_cold(const LpSolver& warm, LpStatus warm_status, const std::string& what) {
+  const LpModel& lp = warm.model();
+  LpSolver cold(lp);
+  const LpStatus cs = cold.solve();
+  const MipResult g = glpk_solve_lp(lp);
+  SCOPED_TRACE(what);
+  ASSERT_EQ(std::string(to_string(warm_status)), to_string(cs));
+  if (cs == LpStatus::optimal) {
+    ASSERT_EQ(g.status, MipStatus::optimal);
+    EXPECT_TRUE(close(warm.objective(), cold.objective())) << warm.objective() << " vs " << cold.objective();
+    EXPECT_TRUE(close(warm.objective(), g.objective)) << warm.objective() << " vs GLPK " << g.objective;
+    std::vector<double> x(warm.x().begin(), warm.x().end());
+    EXPECT_LE(lp.max_violation(x), 1e-6);
+  } else if (cs == LpStatus::infeasible) {
+    EXPECT_EQ(g.status, MipStatus::infeasible);
+  }
+}
+
+// Branching-like bound changes on boxed LPs, as the branch-and-bound makes them.
+TEST(LpWarm, BoundChangesAgreeWithColdSolves) {
+  int warm_iters = 0, cold_iters = 0, checked = 0;
+  for (int k = 0; k < 60; ++k) {
+    std::mt19937_64 rng(300 + static_cast<std::uint64_t>(k));
+    const int m = 5 + k % 40, n = 5 + (k * 7) % 60;
+    const LpModel lp = random_lp(900 + static_cast<std::uint64_t>(k), m, n, 0.3,
+                                 k % 2 ? LpFlavour::boxed : LpFlavour::degenerate);
+    LpSolver s(lp);
+    if (s.solve() != LpStatus::optimal) continue;
+    for (int step = 0; step < 4; ++step) {
+      const int j = std::uniform_int_distribution<int>(0, s.num_cols() - 1)(rng);
+      const double lb = s.model().col_lb(j), ub = s.model().col_ub(j), v = s.x()[static_cast<std::size_t>(j)];
+      if (!std::isfinite(lb) || !std::isfinite(ub) || lb == ub) continue;
+      // Cut the current value off from one side, as a branch would.
+      const double mid = std::clamp(v, lb, ub);
+      if (rng() % 2) s.set_col_bounds(j, lb, std::max(lb, mid - 0.25 * (ub - lb)));
+      else s.set_col_bounds(j, std::min(ub, mid + 0.25 * (ub - lb)), ub);
+      const LpStatus st = s.solve();
+      warm_iters += static_cast<int>(s.last_iterations());
+      LpSolver cold(s.model());
+      cold.solve();
+      cold_iters += static_cast<int>(cold.last_iterations());
+      expect_same_as_cold(s, st, std::string("bounds case ").append(std::to_string(k)) + std::string(" step ").append(std::to_string(step)));
+      ++checked;
+      if (st != LpStatus::optimal) break;
+    }
+  }
+  EXPECT_GE(checked, 100);
+  // The point of warm starts: far fewer iterations than starting over.
+  EXPECT_LT(warm_iters, cold_iters);
+}
+
+// Rows cutting off the current optimum, as cut separation adds them; then
+// removing them again returns the original optimum.
+TEST(LpWarm, AddedAndRemovedRowsAgreeWithColdSolves) {
+  int checked = 0;
+  for (int k = 0; k < 50; ++k) {
+    std::mt19937_64 rng(700 + static_cast<std::uint64_t>(k));
+    const LpModel lp = random_lp(1700 + static_cast<std::uint64_t>(k), 4 + k % 30, 6 + k % 45, 0.35,
+                                 k % 3 ? LpFlavour::boxed : LpFlavour::general);
+    LpSolver s(lp);
+    if (s.solve() != LpStatus::optimal) continue;
+    const double original = s.objective();
+    const int rows0 = s.num_rows();
+    for (int c = 0; c < 3; ++c) {
+      std::vector<Entry> row;
+      double act = 0.0;
+      for (int j = 0; j < s.num_cols(); ++j)
+        if (rng() % 3 == 0) {
+          const double a = std::uniform_real_distribution<double>(-3, 3)(rng);
+          row.push_back({j, a});
+          act += a * s.x()[static_cast<std::size_t>(j)];
+        }
+      if (row.empty()) continue;
+      s.add_row(-kInf, act - 0.5, row);
+      const LpStatus st = s.solve();
+      expect_same_as_cold(s, st, std::string("rows case ").append(std::to_string(k)) + std::string(" cut ").append(std::to_string(c)));
+      ++checked;
+      if (st != LpStatus::optimal) break;
+    }
+    std::vector<int> added;
+    for (int i = rows0; i < s.num_rows(); ++i) added.push_back(i);
+    s.remove_rows(added);
+    ASSERT_EQ(s.num_rows(), rows0);
+    ASSERT_EQ(s.solve(), LpStatus::optimal);
+    EXPECT_TRUE(close(s.objective(), original));
+  }
+  EXPECT_GE(checked, 60);
+}
+
+// An optimal basis installed into a fresh solver needs no iterations, and a
+// basis of the wrong shape or a singular one is repaired, not trusted.
+TEST(LpWarm, InstalledBasisIsReusedOrRepaired) {
+  for (int k = 0; k < 30; ++k) {
+    const LpModel lp = random_lp(2500 + static_cast<std::uint64_t>(k), 10 + k, 15 + k, 0.3, LpFlavour::boxed);
+    LpSolver a(lp);
+    ASSERT_EQ(a.solve(), LpStatus::optimal);
+    LpOptions no_perturb;
+    no_perturb.perturb = false;
+    LpSolver b(lp, no_perturb);
+    b.set_basis(a.basis());
+    ASSERT_EQ(b.solve(), LpStatus::optimal);
+    EXPECT_EQ(b.last_iterations(), 0);
+    EXPECT_TRUE(close(a.objective(), b.objective()));
+    // Every column basic: too many; the solver keeps an independent subset.
+    LpBasis all = a.basis();
+    std::fill(all.cols.begin(), all.cols.end(), VarStatus::basic);
+    LpSolver c(lp);
+    c.set_basis(all);
+    ASSERT_EQ(c.solve(), LpStatus::optimal);
+    EXPECT_TRUE(close(a.objective(), c.objective()));
+  }
+}
+
+}  // namespace
+}  // namespace exsched::mip

@@ -1,0 +1,13 @@
+// LeakSanitizer suppressions for the mip tests, compiled into them (LSan
+// calls this hook when it is built with -fsanitize=address; otherwise it is
+// unused). CBC 2.10.8, through its C interface, leaks the row cuts it clones
+// during a solve; nothing of ours is suppressed.
+extern "C" const char* __lsan_default_suppressions();
+extern "C" const char* __lsan_default_suppressions() {
+  return "leak:libOsi.so\n"
+         "leak:libCbc.so\n"
+         "leak:libCbcSolver.so\n"
+         "leak:libCgl.so\n"
+         "leak:libClp.so\n"
+         "leak:libCoinUtils.so\n";
+}
