@@ -71,6 +71,30 @@ TEST(GapBackends, MipCbcGlpkAgreeOn240SeededGaps) {
 }
 
 // OPTW-like: depot start = end, point visits with windows, 12 to 20 visits.
+// Rewards that are multiples of 10 (as in the Solomon OPTW files): our
+// search prunes against the objective's lattice (offset + gcd * Z); the
+// optimum must still be the references' one.
+TEST(GapBackends, MipCbcGlpkAgreeWhenRewardsShareAFactor) {
+  for (int k = 0; k < 30; ++k) {
+    GapShape g = shape_of(k);
+    g.integer_rewards = true;
+    g.visits = 6 + k % 9;
+    Problem p = random_gap(70'000 + static_cast<std::uint64_t>(k), g);
+    for (Visit& v : p.visits) v.reward = Reward::constant(10.0 * v.reward.at(0.0));
+    SCOPED_TRACE(p.name);
+    double value[3];
+    for (int b = 0; b < 3; ++b) {
+      const Result r = run(kExact[b], p);
+      ASSERT_EQ(r.status, Status::optimal) << kExact[b] << ": " << r.message;
+      expect_valid(p, r);
+      value[b] = r.objective.at(0);
+    }
+    EXPECT_NEAR(value[0], value[1], 1e-6 * std::max(1.0, value[1]));
+    EXPECT_NEAR(value[0], value[2], 1e-6 * std::max(1.0, value[2]));
+    EXPECT_NEAR(std::fmod(value[0], 10.0), 0.0, 1e-9);
+  }
+}
+
 TEST(GapBackends, MipCbcGlpkAgreeOnOptwLikeInstancesUpTo20Visits) {
   for (int k = 0; k < 30; ++k) {
     GapShape g;

@@ -7,6 +7,7 @@
 #include <climits>
 #include <cmath>
 #include <cstdio>
+#include <numeric>
 #include <queue>
 
 #include "bnb/branching.hpp"
@@ -55,14 +56,19 @@ struct NodeOrder {
 
 // True when every objective value of an integer solution is an integer:
 // integral costs on integer columns, zero costs elsewhere, integral offset.
-bool objective_is_integral(const MipModel& m) {
-  if (m.lp.offset() != std::round(m.lp.offset())) return false;
+// The step g of the objective's lattice: when every nonzero cost sits on an
+// integer column and is an integer multiple of g (g = the gcd of the costs),
+// every integer solution's objective lies in offset + g Z. 0 when there is
+// no such step (a continuous column with a cost, or non-integer costs).
+double objective_step(const MipModel& m) {
+  long long g = 0;
   for (int j = 0; j < m.lp.num_cols(); ++j) {
     const double c = m.lp.cost(j);
     if (c == 0.0) continue;
-    if (!m.integer[static_cast<std::size_t>(j)] || c != std::round(c)) return false;
+    if (!m.integer[static_cast<std::size_t>(j)] || c != std::round(c) || std::abs(c) > 1e15) return 0.0;
+    g = std::gcd(g, static_cast<long long>(std::llround(std::abs(c))));
   }
-  return true;
+  return static_cast<double>(g);
 }
 
 bool is_fractional(const MipModel& m, const std::vector<double>& x, double tol) {
@@ -74,7 +80,7 @@ class Search {
   Search(const MipModel& model, const BnbOptions& opt, const std::vector<CutSeparator*>& seps,
          PrimalHeuristic* heur)
       : model_(model), opt_(opt), seps_(seps), heur_(heur), lp_(model.lp, lp_options(opt)),
-        pc_(model.lp.num_cols()), integral_obj_(objective_is_integral(model)), t0_(Clock::now()) {
+        pc_(model.lp.num_cols()), step_(objective_step(model)), t0_(Clock::now()) {
     for (int j = 0; j < model.lp.num_cols(); ++j) {
       root_lb_.push_back(model.lp.col_lb(j));
       root_ub_.push_back(model.lp.col_ub(j));
@@ -96,9 +102,14 @@ class Search {
     if (!has_inc_) return false;
     const double gap = opt_.relative_gap * std::max(1.0, std::abs(inc_obj_));
     if (bound >= inc_obj_ - gap - 1e-9) return true;
-    return integral_obj_ && bound > inc_obj_ - 1.0 + 1e-6;
+    return step_ > 0.0 && bound > inc_obj_ - step_ + 1e-6;
   }
-  double rounded_bound(double b) const { return integral_obj_ ? std::ceil(b - 1e-6) : b; }
+  // Up to the next value an integer solution can take.
+  double rounded_bound(double b) const {
+    if (!(step_ > 0.0) || !std::isfinite(b)) return b;
+    const double off = model_.lp.offset();
+    return off + step_ * std::ceil((b - off) / step_ - 1e-6);
+  }
   bool try_incumbent(std::vector<double> x);
   std::vector<BoundChange> reduced_cost_fixings(double obj) const;
   static constexpr int kNodeInfeasible = -2;
@@ -116,7 +127,7 @@ class Search {
   PrimalHeuristic* heur_;
   LpSolver lp_;
   detail::Pseudocosts pc_;
-  const bool integral_obj_;
+  const double step_;  // objective_step(); 0: none
   Clock::time_point t0_;
   std::vector<double> root_lb_, root_ub_;
   std::vector<int> applied_;  // columns whose LP bounds differ from the root's
@@ -230,7 +241,7 @@ std::vector<BoundChange> Search::reduced_cost_fixings(double obj) const {
   if (!has_inc_ || !opt_.reduced_cost_fixing) return out;
   // Any improving solution has objective below this.
   double threshold = inc_obj_ - opt_.relative_gap * std::max(1.0, std::abs(inc_obj_));
-  if (integral_obj_) threshold = std::min(threshold, inc_obj_ - 1.0 + 1e-6);
+  if (step_ > 0.0) threshold = std::min(threshold, inc_obj_ - step_ + 1e-6);
   const double slack = threshold - obj;
   if (!(slack > 0.0)) return out;
   const LpBasis b = lp_.basis();
