@@ -77,6 +77,8 @@ int main(int argc, char** argv) {
   f->add_option("--repeats", office.repeats, "latency: fastest of N solves")->check(CLI::PositiveNumber);
   f->add_option("--reference", office.reference, "backend for the best-found reference value");
   f->add_option("--reference-time-limit", office.reference_time_limit_s, "seconds per gap for it");
+  f->add_option("--reference-csv", office.reference_csv,
+                "take the reference of every gap from this earlier --csv output instead of running --reference");
   f->add_option("--csv", office.csv, "per-gap CSV output")->required();
   f->add_option("--summary", office.summary, "Markdown summary output")->required();
 

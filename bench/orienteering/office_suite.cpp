@@ -63,11 +63,46 @@ void measure(const std::string& backend, const Problem& p, double time_limit, in
   g.latency[backend] = best;
 }
 
+// (instance, gap) -> (reference, reference_status) of an earlier --csv output.
+using ReferenceTable = std::map<std::pair<std::uint64_t, std::size_t>, std::pair<double, std::string>>;
+
+ReferenceTable read_reference_csv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot read");
+  std::string line;
+  std::getline(in, line);
+  if (line.rfind("instance,gap,", 0) != 0) throw InputError(path + ": not an office-suite CSV (header)");
+  ReferenceTable table;
+  int row = 1;
+  while (std::getline(in, line)) {
+    ++row;
+    if (line.empty()) continue;
+    // The backend label (5th field) may be quoted; the reference and its
+    // status are always the last two fields.
+    const auto last = line.rfind(',');
+    const auto before = last == std::string::npos ? std::string::npos : line.rfind(',', last - 1);
+    const auto c1 = line.find(',');
+    const auto c2 = c1 == std::string::npos ? std::string::npos : line.find(',', c1 + 1);
+    if (before == std::string::npos || c2 == std::string::npos)
+      throw InputError(path + ":" + std::to_string(row) + ": expected the office-suite columns");
+    try {
+      const std::uint64_t instance = std::stoull(line.substr(0, c1));
+      const std::size_t gap = std::stoul(line.substr(c1 + 1, c2 - c1 - 1));
+      const double ref = std::stod(line.substr(before + 1, last - before - 1));
+      table[{instance, gap}] = {ref, line.substr(last + 1)};
+    } catch (const std::exception&) {
+      throw InputError(path + ":" + std::to_string(row) + ": expected numbers in instance, gap and reference");
+    }
+  }
+  return table;
+}
+
 }  // namespace
 
 int run_office(const OfficeSuite& s) {
   for (const std::string& b : s.backends) parse_backend(b);
   parse_backend(s.reference);
+  const ReferenceTable old_reference = s.reference_csv.empty() ? ReferenceTable{} : read_reference_csv(s.reference_csv);
   std::vector<GapRun> gaps;
   for (int i = 0; i < s.instances; ++i) {
     OfficeParams op;
@@ -89,10 +124,19 @@ int run_office(const OfficeSuite& s) {
       g.visits = gp.problem.visits.size();
       g.length = between[k].t_end - between[k].t_begin;
       for (const std::string& b : s.backends) measure(b, gp.problem, s.time_limit_s, s.repeats, g);
-      GapRun ref;
-      measure(s.reference, gp.problem, s.reference_time_limit_s, 1, ref);
-      g.reference = ref.reward[s.reference];
-      g.reference_status = ref.status[s.reference];
+      if (s.reference_csv.empty()) {
+        GapRun ref;
+        measure(s.reference, gp.problem, s.reference_time_limit_s, 1, ref);
+        g.reference = ref.reward[s.reference];
+        g.reference_status = ref.status[s.reference];
+      } else {
+        const auto it = old_reference.find({g.instance, g.gap});
+        if (it == old_reference.end())
+          throw InputError(s.reference_csv + ": no row for office seed " + std::to_string(g.instance) + " gap " +
+                           std::to_string(g.gap));
+        g.reference = it->second.first;
+        g.reference_status = it->second.second;
+      }
       for (const auto& [b, v] : g.reward) g.reference = std::max(g.reference, v);
       gaps.push_back(std::move(g));
     }
@@ -121,9 +165,16 @@ int run_office(const OfficeSuite& s) {
      << ".." << s.first_seed + static_cast<std::uint64_t>(s.instances) - 1 << "), "
      << fixed(gaps.empty() ? 0 : visits / static_cast<double>(gaps.size()), 1)
      << " candidate tasks per gap on average. Latency: fastest of " << s.repeats
-     << " identical solves. Reference: best of every backend and of `" << s.reference << "` at "
-     << s.reference_time_limit_s << " s per gap; `" << s.reference << "` proved its value optimal on " << proven
-     << " of " << gaps.size() << " gaps (elsewhere the reference is a best-found value).\n\n"
+     << " identical solves. ";
+  if (s.reference_csv.empty())
+    md << "Reference: best of every backend and of `" << s.reference << "` at " << s.reference_time_limit_s
+       << " s per gap; `" << s.reference << "` proved its value optimal on " << proven << " of " << gaps.size()
+       << " gaps (elsewhere the reference is a best-found value).\n\n";
+  else
+    md << "Reference: best of every backend and of the `reference` column of " << s.reference_csv
+       << " (an earlier run of this suite); that run proved its value optimal on " << proven << " of "
+       << gaps.size() << " gaps (elsewhere the reference is a best-found value).\n\n";
+  md
      << "| backend | gaps | checker-valid | mean reward | % of reference | gaps at reference | "
         "closes % of hill-climb's shortfall | mean latency ms | max latency ms |\n"
      << "|---|---|---|---|---|---|---|---|---|\n";

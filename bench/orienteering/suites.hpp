@@ -44,6 +44,9 @@ struct OfficeSuite {
   int repeats = 5;                    // latency: the fastest of this many identical solves
   std::string reference = "sails";    // backend whose long run gives the best-found reference
   double reference_time_limit_s = 2.0;
+  /// A CSV this suite wrote before (same instances): its `reference` and
+  /// `reference_status` columns stand in for running `reference` again.
+  std::string reference_csv;
   std::string csv;
   std::string summary;
   std::string command;

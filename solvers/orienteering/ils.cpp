@@ -12,12 +12,23 @@
 //     if S >= size of the smallest tour: S -= size of the smallest tour
 //     if R == n / (3m): R = 1
 //
-// The shake always applies to the current solution, not to the best one.
-// We take "the size of the smallest tour" just before the next shake (after
-// the insertion step), so that S is a position of the tours it shakes.
-// It also stops, optimal, when the best reaches the trivial bound of
-// gap_backend.hpp. The method has no random choice: the seed changes nothing
-// unless the `random_start` extension (our own, off by default) is on.
+// The shake applies to the current solution. We take "the size of the
+// smallest tour" just before the next shake (after the insertion step), so
+// that S is a position of the tours it shakes. It also stops, optimal, when
+// the best reaches the trivial bound of gap_backend.hpp.
+//
+// Our changes, each an option that restores the paper when turned off
+// (docs/orienteering.md): the paper's S and R are deterministic, and on tours
+// of ~10 visits R grows to n/3 ~ 33, so most shakes empty the tour and the
+// same greedy tour is rebuilt over and over. By default the shake starts at a
+// random position of each tour (random_start), R also returns to 1 when it
+// reaches the size of the smallest tour (r_below_tour_size), and after
+// `restart_best` idle iterations the search continues from the best solution.
+// In the ratio, Shift counts as at least the visit's duration and equal ratios
+// are broken at random (duration_floor, random_ties; insertion.hpp): a hallway
+// traversal on the robot's path costs no time and would otherwise always go
+// in first. Every random choice draws from one std::mt19937_64 seeded with
+// SolveOptions::seed: same seed, same schedule (unless the time limit hits).
 #include <algorithm>
 #include <memory>
 #include <random>
@@ -41,16 +52,31 @@ class IlsSolver final : public Solver {
 
   std::vector<OptionSpec> options() const override {
     return {
-        {"max_no_improve", OptionSpec::Type::integer, "150",
-         "stop after this many shake-insert iterations without a better solution (the paper's 150)", 1,
-         1e9},
+        {"max_no_improve", OptionSpec::Type::integer, "1000",
+         "stop after this many shake-insert iterations without a better solution (the paper: 150)", 1, 1e9},
         {"remove_divisor", OptionSpec::Type::integer, "3",
          "the removal length R returns to 1 when it reaches n / (remove_divisor * m), n visits and m "
          "robots (the paper's 3)",
          1, 1e6},
-        {"random_start", OptionSpec::Type::boolean, "false",
-         "extension: the shake starts at a uniformly random position of each tour (seeded) instead of "
-         "at S; with it the search no longer cycles and a larger max_no_improve pays off",
+        {"random_start", OptionSpec::Type::boolean, "true",
+         "the shake starts at a uniformly random position of each tour (seeded) instead of at S (the "
+         "paper: false); the deterministic S and R cycle and rebuild the same tours",
+         0, 1},
+        {"r_below_tour_size", OptionSpec::Type::boolean, "true",
+         "R also returns to 1 when it reaches the size of the smallest tour, so that a shake never "
+         "empties a tour (the paper: false)",
+         0, 1},
+        {"restart_best", OptionSpec::Type::integer, "10",
+         "after this many iterations in a row without a better solution, continue from the best one "
+         "(0: never, the paper)",
+         0, 1e9},
+        {"duration_floor", OptionSpec::Type::boolean, "true",
+         "the ratio divides by max(Shift, duration of the visit) (the paper: Shift); a traversal on the "
+         "robot's path has Shift 0 and would otherwise always go first",
+         0, 1},
+        {"random_ties", OptionSpec::Type::boolean, "true",
+         "with duration_floor, equal ratios are broken uniformly at random (seeded); false: the smaller "
+         "Shift wins",
          0, 1},
     };
   }
@@ -60,13 +86,19 @@ class IlsSolver final : public Solver {
   Result solve(const Problem& p, const SolveOptions& opt) override {
     const Deadline clock(opt.time_limit_s);
     if (const Support s = supports(p); !s.ok) return no_schedule(name(), Status::unsupported, s.reason, clock);
-    long long max_no_improve = 0, divisor = 0;
-    bool random_start = false;
+    long long max_no_improve = 0, divisor = 0, restart_best = 0;
+    bool random_start = false, r_below_tour_size = false, random_ties = false;
+    InsertOptions ins;
+    ins.skip_misfits = true;  // a visit that fits nowhere is not tried again in the same step (insertion.hpp)
     try {
       validate_params(name(), options(), opt.params);
       max_no_improve = param_int(options(), opt.params, "max_no_improve");
       divisor = param_int(options(), opt.params, "remove_divisor");
       random_start = param_bool(options(), opt.params, "random_start");
+      r_below_tour_size = param_bool(options(), opt.params, "r_below_tour_size");
+      restart_best = param_int(options(), opt.params, "restart_best");
+      ins.shift_at_least_duration = param_bool(options(), opt.params, "duration_floor");
+      random_ties = param_bool(options(), opt.params, "random_ties");
     } catch (const InputError& e) {
       return no_schedule(name(), Status::error, e.what(), clock);
     }
@@ -81,10 +113,11 @@ class IlsSolver final : public Solver {
 
     Incumbent inc(current, value(current), clock);
     std::mt19937_64 rng(opt.seed);
+    if (random_ties) ins.rng = &rng;
     const std::size_t n = data.size(), m = data.robots();
     const std::size_t r_limit = n / (static_cast<std::size_t>(divisor) * m);
     std::size_t S = 1, R = 1;
-    long long no_improve = 0, iterations = 0;
+    long long no_improve = 0, iterations = 0, since_best = 0, restarts = 0;
     double inserted = 0, removed = 0;
     Status status = Status::feasible;
     const double bound = reward_bound(data);
@@ -102,14 +135,20 @@ class IlsSolver final : public Solver {
         break;
       }
       ++iterations;
-      inserted += static_cast<double>(insert_greedy(current, clock));
+      inserted += static_cast<double>(insert_greedy(current, clock, ins));
       if (inc.offer(current, value(current))) {
         R = 1;
         no_improve = 0;
         log(opt.log_level, LogLevel::debug,
             "ils: iteration " + std::to_string(iterations) + " best " + std::to_string(inc.value()));
+        since_best = 0;
       } else {
         ++no_improve;
+        if (restart_best > 0 && ++since_best >= restart_best) {
+          current = inc.best();  // NoImprovement keeps counting: the stopping rule is unchanged
+          since_best = 0;
+          ++restarts;
+        }
       }
       // "If S >= size of the smallest tour, S = S - size of the smallest
       // tour", taken just before the shake, so that S is a position of the
@@ -117,6 +156,7 @@ class IlsSolver final : public Solver {
       const std::size_t smallest = current.smallest_tour();
       if (S >= smallest) S = smallest > 0 ? S - smallest : 1;
       if (S == 0) S = 1;
+      if (r_below_tour_size && R >= smallest) R = 1;
       if (random_start) {
         for (std::size_t r = 0; r < current.tours(); ++r) {
           const std::size_t size = current.tour(r).size();
@@ -136,7 +176,8 @@ class IlsSolver final : public Solver {
     return make_result(name(), p, inc, status,
                        {{"iterations", static_cast<double>(iterations)},
                         {"insertions", inserted},
-                        {"removals", removed}},
+                        {"removals", removed},
+                        {"restarts", static_cast<double>(restarts)}},
                        clock, "");
   }
 };

@@ -81,20 +81,69 @@ TEST(Sails, FindsTheOptimumOfThePaperExample) {
   EXPECT_DOUBLE_EQ(r.objective[2], 6.0);
 }
 
+// The paper's ILS: no duration floor, no random choice, no restarts.
+SolveOptions paper_ils() {
+  SolveOptions o;
+  o.params = {{"max_no_improve", "150"},       {"random_start", "false"}, {"r_below_tour_size", "false"},
+              {"restart_best", "0"},           {"duration_floor", "false"}, {"random_ties", "false"}};
+  return o;
+}
+
 TEST(Ils, InsertsByRewardSquaredOverShiftOnThePaperExample) {
   // From L1 to L3 in 25 minutes, T13 (3 rooms, L1 to L3 in 12) costs no time
   // beyond the direct travel: Shift 0, the highest ratio. T12 then fits before
   // it (ratio 2^2 / 10); T23 never fits after T13. On a tour of two visits S
   // wraps back to 1 every time, so the shake only removes T12 and the
-  // insertion puts it back: the ILS ends at 5 where hill-climbing's marginal
-  // reward R / (D + dur) finds 6.
+  // insertion puts it back: the paper's ILS ends at 5 where hill-climbing's
+  // marginal reward R / (D + dur) finds 6.
   const Problem p = read_problem(testing::source_path("problems/examples/paper-figure3.json").string());
-  const Result r = make_gap_solver("ils")->solve(p, {});
-  expect_valid(p, r);
-  ASSERT_EQ(r.schedule.routes[0].visits.size(), 2u);
-  EXPECT_EQ(p.visit(r.schedule.routes[0].visits[0].visit).name, "T12");
-  EXPECT_EQ(p.visit(r.schedule.routes[0].visits[1].visit).name, "T13");
-  EXPECT_DOUBLE_EQ(r.objective[2], 5.0);
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    SolveOptions o = paper_ils();
+    o.seed = seed;  // the paper's ILS makes no random choice
+    const Result r = make_gap_solver("ils")->solve(p, o);
+    expect_valid(p, r);
+    ASSERT_EQ(r.schedule.routes[0].visits.size(), 2u);
+    EXPECT_EQ(p.visit(r.schedule.routes[0].visits[0].visit).name, "T12");
+    EXPECT_EQ(p.visit(r.schedule.routes[0].visits[1].visit).name, "T13");
+    EXPECT_DOUBLE_EQ(r.objective[2], 5.0);
+  }
+}
+
+TEST(Ils, AZeroShiftTraversalNoLongerCrowdsOutTheBestPathOfThePaperExample) {
+  // With Shift counted as at least the duration, T13 competes at 3^2 / 12
+  // and the default ILS finds the best path T12, T23 (reward 6), every seed.
+  const Problem p = read_problem(testing::source_path("problems/examples/paper-figure3.json").string());
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    SolveOptions o;
+    o.seed = seed;
+    const Result r = make_gap_solver("ils")->solve(p, o);
+    expect_valid(p, r);
+    ASSERT_EQ(r.schedule.routes[0].visits.size(), 2u);
+    EXPECT_EQ(p.visit(r.schedule.routes[0].visits[0].visit).name, "T12");
+    EXPECT_EQ(p.visit(r.schedule.routes[0].visits[1].visit).name, "T23");
+    EXPECT_DOUBLE_EQ(r.objective[2], 6.0);
+  }
+}
+
+TEST(Ils, TheDefaultShakeKeepsImprovingWhereThePapersCycles) {
+  // On rc101 (one tour of ~12 visits, n / 3 = 33) the paper's R soon exceeds
+  // the tour, its shakes empty it and the same greedy tour comes back: it
+  // stops at 213. The defaults
+  // (random start, R below the tour size, restarts from the best) go on
+  // find the optimum, 219, for every seed.
+  EXSCHED_REQUIRE_DATA(data);
+  const Problem p = read_problem((data / "optw" / "solomon" / "rc101.txt").string());
+  SolveOptions paper = paper_ils();
+  const Result a = make_gap_solver("ils")->solve(p, paper);
+  expect_valid(p, a);
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    SolveOptions o;
+    o.seed = seed;
+    const Result b = make_gap_solver("ils")->solve(p, o);
+    expect_valid(p, b);
+    EXPECT_GT(b.objective[0], a.objective[0]) << "seed " << seed;
+    EXPECT_GT(b.stats.at("restarts"), 0.0);
+  }
 }
 
 TEST_P(OrienteeringBackend, RespectsTheTimeLimit) {

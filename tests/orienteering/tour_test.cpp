@@ -13,7 +13,9 @@
 #include "exsched/orienteering/solution.hpp"
 #include "exsched/orienteering/timing.hpp"
 #include "exsched/problem/check.hpp"
+#include "exsched/problem/formats.hpp"
 #include "gap_fixtures.hpp"
+#include "test_support.hpp"
 
 namespace exsched::orienteering {
 namespace {
@@ -154,6 +156,58 @@ TEST(Shake, RemovesConsecutiveVisitsAndWrapsAround) {
   EXPECT_TRUE(s.scheduled(2));
   EXPECT_EQ(shake(s, 1, 10), 1u);
   EXPECT_TRUE(s.tour(0).empty());
+}
+
+TEST(Insertion, ZeroShiftCountsAsTheDurationWithTheFloor) {
+  // paper-figure3: T13 runs from L1 to L3 in 12 minutes, on the robot's
+  // direct path: Shift 0, so without the floor its ratio is 3^2 / kMinShift.
+  const Problem p = read_problem(testing::source_path("problems/examples/paper-figure3.json").string());
+  const GapData d(p);
+  const Solution s(d);
+  Node t13 = -1;
+  for (Node v : d.candidates())
+    if (p.visits[static_cast<std::size_t>(v)].name == "T13") t13 = v;
+  ASSERT_GE(t13, 0);
+  const Insertion raw = best_insertion(s, t13, false);
+  const Insertion floored = best_insertion(s, t13, true);
+  ASSERT_TRUE(raw.found && floored.found);
+  EXPECT_NEAR(raw.shift, 0.0, 1e-9);
+  EXPECT_DOUBLE_EQ(raw.ratio, 9.0 / kMinShift);
+  EXPECT_DOUBLE_EQ(floored.ratio, 9.0 / d.duration(t13));
+  EXPECT_EQ(floored.pos, raw.pos);
+}
+
+TEST(Insertion, TheRatioBoundChangesNoChoice) {
+  // insert_greedy with the duration floor tries candidates in order of their
+  // bound reward^2 / duration and stops a pass at the first bound below the
+  // best ratio; it must build the tour a plain greedy builds (all candidates,
+  // every pass, highest floored ratio, ties to the smaller Shift). Constant
+  // rewards. (skip_misfits is left off: these travel times, rounded down,
+  // break the triangle inequality; office_test.cpp checks it.)
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    testing::GapShape shape;
+    shape.visits = 40;
+    shape.same_ends = seed % 2 == 0;
+    const Problem p = testing::random_gap(seed, shape);
+    const GapData d(p);
+    Solution fast(d), plain(d);
+    InsertOptions o;
+    o.shift_at_least_duration = true;
+    o.skip_misfits = false;
+    insert_greedy(fast, Deadline(1e9), o);
+    for (;;) {
+      Insertion best;
+      for (Node v : d.candidates()) {
+        if (!plain.can_add(v)) continue;
+        const Insertion c = best_insertion(plain, v, true);
+        if (c.found && (!best.found || c.ratio > best.ratio || (c.ratio == best.ratio && c.shift < best.shift)))
+          best = c;
+      }
+      if (!best.found) break;
+      plain.insert(best.tour, best.pos, best.visit);
+    }
+    EXPECT_EQ(fast.tour(0).visits(), plain.tour(0).visits()) << "seed " << seed;
+  }
 }
 
 TEST(Solution, AtMostOneVisitOfAMutexGroup) {
