@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <ctime>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -54,12 +55,33 @@ struct Run {
   Result result;
   bool valid = false;
   double value = 0.0;
+  double cpu_s = 0.0;  // CPU time of this thread during the call
 };
 
-Run solve(const std::string& backend, const Problem& p, double limit) {
+double thread_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// A backend spec: NAME or NAME:KEY=VALUE:KEY=VALUE... (backend options).
+Run solve(const std::string& spec, const Problem& p, double limit) {
   SolveOptions o;
   o.time_limit_s = limit;
-  Run r{make_gap_solver(backend)->solve(p, o)};
+  std::stringstream ss(spec);
+  std::string name, kv;
+  std::getline(ss, name, ':');
+  while (std::getline(ss, kv, ':')) {
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos) throw InputError("backend spec '" + spec + "': expected KEY=VALUE, got '" + kv + "'");
+    o.params[kv.substr(0, eq)] = kv.substr(eq + 1);
+  }
+  auto solver = make_gap_solver(name);
+  const double c0 = thread_cpu_s();
+  Run r{solver->solve(p, o)};
+  r.cpu_s = thread_cpu_s() - c0;
+  if (r.result.status == Status::error && r.result.message.find("option") != std::string::npos)
+    throw InputError("backend spec '" + spec + "': " + r.result.message);
   if (has_schedule(r.result)) {
     const CheckReport rep = check(p, r.result.schedule);
     r.valid = rep.valid();
@@ -81,6 +103,7 @@ void office_summary(const std::string& csv_path, const std::string& md_path, con
     double reward = 0, latency = 0;
     bool valid = false;
     int visits = 0;
+    double cpu = 0;
   };
   std::map<std::pair<std::string, std::string>, std::map<std::string, Row>> gaps;  // (instance, gap) -> backend
   std::vector<std::string> backends;
@@ -88,11 +111,12 @@ void office_summary(const std::string& csv_path, const std::string& md_path, con
     const auto f = split(line);
     if (f.size() < 8) continue;
     if (std::find(backends.begin(), backends.end(), f[3]) == backends.end()) backends.push_back(f[3]);
-    gaps[{f[0], f[1]}][f[3]] = {f[4], std::stod(f[5]), std::stod(f[7]), f[6] == "1", std::stoi(f[2])};
+    gaps[{f[0], f[1]}][f[3]] = {f[4], std::stod(f[5]), std::stod(f[7]), f[6] == "1", std::stoi(f[2]),
+                                f.size() > 8 ? std::stod(f[8]) : 0.0};
   }
-  std::map<std::string, std::vector<double>> latency;
+  std::map<std::string, std::vector<double>> latency, cpu;
   std::map<std::string, int> valid, optimal, better, worse;
-  std::vector<double> speedup;
+  std::map<std::string, std::vector<double>> speedup, cpu_speedup;  // mip* backend -> cbc / it
   int mismatches = 0;
   double visits = 0;
   for (const auto& [key, by] : gaps) {
@@ -100,11 +124,17 @@ void office_summary(const std::string& csv_path, const std::string& md_path, con
     bool all_optimal = true;
     for (const auto& [b, r] : by) {
       latency[b].push_back(r.latency);
+      cpu[b].push_back(r.cpu);
       valid[b] += r.valid;
       optimal[b] += r.status == "optimal";
       all_optimal = all_optimal && r.status == "optimal";
     }
-    if (by.count("mip") && by.count("cbc")) speedup.push_back(by.at("cbc").latency / std::max(by.at("mip").latency, 1e-9));
+    if (by.count("cbc"))
+      for (const auto& [b, r] : by)
+        if (b.rfind("mip", 0) == 0) {
+          speedup[b].push_back(by.at("cbc").latency / std::max(r.latency, 1e-9));
+          cpu_speedup[b].push_back(by.at("cbc").cpu / std::max(r.cpu, 1e-9));
+        }
     const Row& first = by.at(backends.front());
     for (const auto& [b, r] : by) {
       if (all_optimal && std::abs(r.reward - first.reward) > 1e-6) ++mismatches;
@@ -119,21 +149,22 @@ void office_summary(const std::string& csv_path, const std::string& md_path, con
      << gaps.size() << " non-empty gaps from " << instances << " office intervals (seeds " << first_seed << ".."
      << first_seed + static_cast<std::uint64_t>(instances) - 1 << "), " << fixed(n > 0 ? visits / n : 0, 1)
      << " candidate tasks per gap on average. Latency per gap: median of " << repeats
-     << " identical solves (wall time of the whole backend call: model, hill-climb start, solve), "
-        "all backends on the same gap one after the other.\n\n"
-     << "| backend | optimal | checker-valid | median latency ms | mean latency ms | max latency ms |\n"
-        "|---|---|---|---|---|---|\n";
+     << " identical solves (wall time of the whole backend call: model, hill-climb start, solve; "
+        "CPU: the thread's CPU time for the same call), all backends on the same gap one after the other.\n\n"
+     << "| backend | optimal | checker-valid | median latency ms | mean latency ms | max latency ms | median CPU ms |\n"
+        "|---|---|---|---|---|---|---|\n";
   for (const std::string& b : backends) {
     const auto& v = latency[b];
     double mean = 0, mx = 0;
     for (double t : v) mean += t, mx = std::max(mx, t);
     md << "| " << b << " | " << optimal[b] << "/" << gaps.size() << " | " << valid[b] << "/" << gaps.size() << " | "
        << fixed(1e3 * median(v), 3) << " | " << fixed(v.empty() ? 0 : 1e3 * mean / static_cast<double>(v.size()), 3)
-       << " | " << fixed(1e3 * mx, 3) << " |\n";
+       << " | " << fixed(1e3 * mx, 3) << " | " << fixed(1e3 * median(cpu[b]), 3) << " |\n";
   }
-  if (!speedup.empty())
-    md << "\nPer-gap speed-up of mip over cbc (cbc latency / mip latency): median " << fixed(median(speedup), 1)
-       << "x, minimum " << fixed(*std::min_element(speedup.begin(), speedup.end()), 2) << "x.\n";
+  for (const auto& [b, v] : speedup)
+    md << "\nPer-gap speed-up of " << b << " over cbc (cbc latency / " << b << " latency): median "
+       << fixed(median(v), 1) << "x, minimum " << fixed(*std::min_element(v.begin(), v.end()), 2)
+       << "x; in CPU time: median " << fixed(median(cpu_speedup[b]), 1) << "x.\n";
   md << "\nGaps that every backend solved to optimality, with different rewards: " << mismatches << ".\n";
   for (std::size_t i = 1; i < backends.size(); ++i)
     md << "On the gaps where some backend hit the limit, " << backends[i] << " returned a better schedule than "
@@ -148,7 +179,7 @@ int office(int instances, std::uint64_t first_seed, int repeats, double limit, i
   }
   std::ofstream csv(csv_path);
   if (!csv) throw InputError(csv_path + ": cannot write");
-  csv << "instance,gap,visits,backend,status,reward,valid,latency_s\n";
+  csv << "instance,gap,visits,backend,status,reward,valid,latency_s,cpu_s\n";
   int gaps = 0;
   for (int i = 0; i < instances; ++i) {
     OfficeParams op;
@@ -167,16 +198,17 @@ int office(int instances, std::uint64_t first_seed, int repeats, double limit, i
       if (max_visits >= 0 && static_cast<int>(gp.problem.visits.size()) > max_visits) continue;
       ++gaps;
       for (const std::string& b : backends) {
-        std::vector<double> times;
+        std::vector<double> times, cpus;
         Run first;
         for (int rep = 0; rep < repeats; ++rep) {
           Run r = solve(b, gp.problem, limit);
           times.push_back(r.result.wall_time_s);
+          cpus.push_back(r.cpu_s);
           if (rep == 0) first = std::move(r);
         }
         csv << op.seed << ',' << k << ',' << gp.problem.visits.size() << ',' << b << ','
             << to_string(first.result.status) << ',' << first.value << ',' << first.valid << ','
-            << fixed(median(times), 9) << '\n';
+            << fixed(median(times), 9) << ',' << fixed(median(cpus), 9) << '\n';
       }
     }
     csv.flush();
@@ -307,7 +339,7 @@ int main(int argc, char** argv) {
   of->add_option("--first-seed", first_seed, "seed of the first interval");
   of->add_option("--repeats", repeats, "identical solves per gap (latency: their median)");
   of->add_option("--time-limit", office_limit, "seconds per solve");
-  of->add_option("--backends", office_backends, "comma-separated gap backends, the first is the reference");
+  of->add_option("--backends", office_backends, "comma-separated gap backends (NAME or NAME:KEY=VALUE:...), the first is the reference");
   of->add_option("--csv", office_csv);
   of->add_option("--summary", office_md);
   int max_visits = -1;
@@ -321,7 +353,7 @@ int main(int argc, char** argv) {
   bool resume = false;
   op->add_option("--dir", dir, "the OPTW folder (with known.csv)");
   op->add_option("--time-limit", limit, "seconds per run");
-  op->add_option("--backends", backends, "comma-separated gap backends");
+  op->add_option("--backends", backends, "comma-separated gap backends (NAME or NAME:KEY=VALUE:...)");
   op->add_option("--only", only, "comma-separated instance names (default: all of known.csv)");
   op->add_option("--csv", csv);
   op->add_option("--summary", md);

@@ -95,6 +95,44 @@ TEST(GapBackends, MipCbcGlpkAgreeWhenRewardsShareAFactor) {
   }
 }
 
+// Without binding windows `mip` drops the start times (formulation budget,
+// exact there with its subtour separation); it must agree with its big-M
+// model and with CBC, and fall back to big-M where a window binds. CBC and
+// GLPK have no subtour separation: they refuse the budget formulation.
+TEST(GapBackends, BudgetFormulationWhereExactAgreesWithBigM) {
+  int budget_used = 0, fell_back = 0;
+  for (int k = 0; k < 40; ++k) {
+    GapShape g = shape_of(k);
+    g.windows = k % 5 != 0;  // one in five keeps binding windows
+    g.visits = 5 + k % 12;
+    const Problem p = random_gap(80'000 + static_cast<std::uint64_t>(k), g);
+    SCOPED_TRACE(p.name);
+    const Result def = run("mip", p);
+    SolveOptions o;
+    o.params = {{"formulation", "big-m"}};
+    const Result big_m = make_gap_solver("mip")->solve(p, o);
+    const Result cbc = run("cbc", p);
+    for (const Result* r : {&def, &big_m, &cbc}) {
+      ASSERT_EQ(r->status, Status::optimal) << r->backend << ": " << r->message;
+      expect_valid(p, *r);
+    }
+    EXPECT_NEAR(def.objective.at(0), big_m.objective.at(0), 1e-6);
+    EXPECT_NEAR(def.objective.at(0), cbc.objective.at(0), 1e-6);
+    EXPECT_EQ(big_m.stats.at("formulation"), 0.0);
+    if (def.stats.at("formulation") == 2.0) ++budget_used;
+    else ++fell_back;
+  }
+  // Travel rounded down to 0.1 breaks the triangle inequality on many of
+  // these gaps, and binding windows on others: both fall back to big-M.
+  EXPECT_GE(budget_used, 5);
+  EXPECT_GE(fell_back, 5);
+  SolveOptions o;
+  o.params = {{"formulation", "budget"}};
+  const Result r = make_gap_solver("cbc")->solve(random_gap(1, shape_of(1)), o);
+  EXPECT_EQ(r.status, Status::error);
+  EXPECT_NE(r.message.find("budget needs our subtour separation: mip only"), std::string::npos) << r.message;
+}
+
 TEST(GapBackends, MipCbcGlpkAgreeOnOptwLikeInstancesUpTo20Visits) {
   for (int k = 0; k < 30; ++k) {
     GapShape g;

@@ -56,7 +56,12 @@ class MipGapSolver final : public Solver {
         {"primal-start", T::text, "hill-climb",
          "gap backend whose schedule starts the search (none, hill-climb, ils, sails)"},
         {"primal-start-time", T::real, "1", "seconds at most for the primal start (also capped at 5% of the limit)", 0, 1e6},
-        {"formulation", T::text, "big-m", "start-time model: big-m (t_i, big-M per arc) or time-flow (start carried on arcs)"},
+        {"formulation", T::text, "auto",
+         engine_ == Engine::ours
+             ? "start-time model: big-m (t_i, big-M per arc), time-flow (start carried on arcs), budget (no "
+               "start times; exact only without binding windows, else big-m is built) or auto (budget where "
+               "exact, else big-m)"
+             : "start-time model: big-m (t_i, big-M per arc), time-flow (start carried on arcs) or auto (big-m)"},
     };
     if (engine_ == Engine::ours) {
       o.push_back({"cuts", T::boolean, "true", "separate subtour and clique cuts"});
@@ -99,8 +104,13 @@ Result MipGapSolver::solve(const Problem& p, const SolveOptions& opt) {
     start_backend = param_text(specs, opt.params, "primal-start");
     start_time = param_real(specs, opt.params, "primal-start-time");
     const std::string form = param_text(specs, opt.params, "formulation");
+    const bool ours = engine_ == Engine::ours;
     if (form == "time-flow") formulation = mip::GapFormulation::time_flow;
-    else if (form != "big-m") throw InputError("backend '" + name() + "': option 'formulation': expected big-m or time-flow, got '" + form + "'");
+    else if (ours && (form == "budget" || form == "auto")) formulation = mip::GapFormulation::budget;
+    else if (form != "big-m" && form != "auto")
+      throw InputError("backend '" + name() + "': option 'formulation': expected " +
+                       (ours ? "auto, big-m, time-flow or budget" : "auto, big-m or time-flow") + ", got '" + form +
+                       "'" + (form == "budget" ? " (budget needs our subtour separation: mip only)" : ""));
     if (engine_ == Engine::ours) {
       cuts = param_bool(specs, opt.params, "cuts");
       bnb.root_cut_rounds = static_cast<int>(param_int(specs, opt.params, "root-cut-rounds"));
@@ -132,6 +142,9 @@ Result MipGapSolver::solve(const Problem& p, const SolveOptions& opt) {
   res.stats["arcs"] = model.num_arcs();
   res.stats["arcs_eliminated"] = model.arcs_eliminated();
   res.stats["rows"] = model.mip().lp.num_rows();
+  res.stats["formulation"] = model.formulation() == mip::GapFormulation::big_m       ? 0.0
+                             : model.formulation() == mip::GapFormulation::time_flow ? 1.0
+                                                                                     : 2.0;
   res.stats["build_time_s"] = clock.elapsed_s();
   if (model.infeasible()) {
     res.status = Status::infeasible;

@@ -72,6 +72,15 @@ GapModel::GapModel(const Problem& p, GapFormulation f) : p_(&p), formulation_(f)
     nodes_.push_back({visit_id(i), reward, e, std::max(e, l), -1, -1, {}});
   }
   const int k = static_cast<int>(nodes_.size());
+  // Whether some window is narrower than the interval allows.
+  bool windows = false;
+  for (const Node& nd : nodes_) {
+    const Visit& v = p.visit(nd.visit);
+    windows = windows || v.window_open > r.t_begin + p.t(r.start, v.from) + kTimeEps ||
+              v.window_close < r.t_end - v.duration - p.t(v.to, r.end) - kTimeEps;
+  }
+  if (f == GapFormulation::budget && !budget_is_exact(windows)) f = GapFormulation::big_m;
+  formulation_ = f;
   for (int i = 0; i < k; ++i) {
     Node& nd = nodes_[static_cast<std::size_t>(i)];
     nd.y_col = mip_.add_col(-nd.reward, 0.0, 1.0, true, col_name("y", i), kVisitPriority);
@@ -110,7 +119,7 @@ GapModel::GapModel(const Problem& p, GapFormulation f) : p_(&p), formulation_(f)
       Node& nd = nodes_[static_cast<std::size_t>(i)];
       nd.t_col = mip_.add_col(0.0, nd.e, nd.l, false, col_name("t", i));
     }
-  } else {
+  } else if (f == GapFormulation::time_flow) {
     for (Arc& a : arcs_)
       if (a.from >= 0)
         a.w_col = mip_.add_col(0.0, 0.0, nodes_[static_cast<std::size_t>(a.from)].l, false, col_name("w", a.from, a.to));
@@ -156,12 +165,6 @@ GapModel::GapModel(const Problem& p, GapFormulation f) : p_(&p), formulation_(f)
   // Valid at every integral point; in the relaxation they tie the times to
   // the arcs. Added when some window is narrower than the interval allows
   // (without windows they cost LP time and move no bound).
-  bool windows = false;
-  for (const Node& nd : nodes_) {
-    const Visit& v = p.visit(nd.visit);
-    windows = windows || v.window_open > r.t_begin + p.t(r.start, v.from) + kTimeEps ||
-              v.window_close < r.t_end - v.duration - p.t(v.to, r.end) - kTimeEps;
-  }
   if (f == GapFormulation::big_m && windows) {
     for (int j = 0; j < k; ++j) {
       const Node& v = nodes_[static_cast<std::size_t>(j)];
@@ -207,6 +210,31 @@ GapModel::GapModel(const Problem& p, GapFormulation f) : p_(&p), formulation_(f)
     if (row.size() >= 2) mip_.lp.add_row(-kInf, 1.0, row, "mutex_" + std::to_string(groups[a].first));
     a = b;
   }
+}
+
+bool GapModel::budget_is_exact(bool windows) const {
+  // Without binding windows a route is feasible exactly when its separations
+  // fit the budget, provided they obey the triangle inequality
+  // s_ab + s_bc >= s_ac (start a, visits b, end c): then no visit waits, and
+  // every prefix (suffix) of the route is at least the direct separation
+  // from the start (to the end), which is what e_i and l_i ask.
+  if (windows) return false;
+  for (const Node& nd : nodes_)
+    if (!p_->visit(nd.visit).reward.is_constant()) return false;
+  const int k = static_cast<int>(nodes_.size());
+  // sep[a][c] for a in start, 0..k-1 and c in 0..k-1, end (index k).
+  std::vector<double> sep(static_cast<std::size_t>((k + 1) * (k + 1)));
+  auto at = [&](int a, int c) -> double& { return sep[static_cast<std::size_t>((a + 1) * (k + 1) + c)]; };
+  for (int a = -1; a < k; ++a)
+    for (int c = 0; c <= k; ++c) at(a, c) = separation(a, c == k ? kEnd : c);
+  for (int a = -1; a < k; ++a)
+    for (int b = 0; b < k; ++b) {
+      if (a == b) continue;
+      const double ab = at(a, b);
+      for (int c = 0; c <= k; ++c)
+        if (c != b && c != a && ab + at(b, c) < at(a, c) - kTimeEps) return false;
+    }
+  return true;
 }
 
 void GapModel::add_time_flow_rows() {

@@ -45,6 +45,11 @@ enum class GapFormulation {
   time_flow,  // w_ij = start of i when arc i->j is used: e_i x_ij <= w_ij <= l_i x_ij,
               // sum_i (w_ij + s_ij x_ij) <= sum_k w_jk per visit j (start arcs: (t_begin + s_sj) x_sj).
               // A stronger LP relaxation, twice the columns of the arcs.
+  budget,     // no start-time variables: arcs, visits and the budget row only. Exact
+              // when no window binds, every reward is constant and the separations
+              // obey the triangle inequality (otherwise the model falls back to big_m),
+              // and only together with the subtour separator (it enforces
+              // connectivity lazily): for our branch-and-bound, not for CBC or GLPK.
 };
 
 class GapModel {
@@ -53,6 +58,8 @@ class GapModel {
   static std::string unsupported_reason(const Problem& p);
   /// Builds the model. Precondition: unsupported_reason(p) is empty.
   explicit GapModel(const Problem& p, GapFormulation f = GapFormulation::big_m);
+  /// The formulation built: the one asked for, or big_m when budget was
+  /// asked for where it is not exact.
   GapFormulation formulation() const { return formulation_; }
 
   const MipModel& mip() const { return mip_; }
@@ -111,6 +118,8 @@ class GapModel {
 
  private:
   void add_time_flow_rows();
+  // Whether the budget formulation is exact here (see GapFormulation::budget).
+  bool budget_is_exact(bool windows) const;
   // Time-dependent rewards (gap_rewards.cpp): the pieces of node i's reward
   // on [e_i, l_i], their columns and the rows tying them to y_i and t_i.
   void add_reward_segments(int i);
