@@ -149,7 +149,7 @@ void office_summary(const std::string& csv_path, const std::string& md_path, con
      << gaps.size() << " non-empty gaps from " << instances << " office intervals (seeds " << first_seed << ".."
      << first_seed + static_cast<std::uint64_t>(instances) - 1 << "), " << fixed(n > 0 ? visits / n : 0, 1)
      << " candidate tasks per gap on average. Latency per gap: median of " << repeats
-     << " identical solves (wall time of the whole backend call: model, hill-climb start, solve; "
+     << " identical solves (runs stopped by the time limit are not repeated; wall time of the whole backend call: model, hill-climb start, solve; "
         "CPU: the thread's CPU time for the same call), all backends on the same gap one after the other.\n\n"
      << "| backend | optimal | checker-valid | median latency ms | mean latency ms | max latency ms | median CPU ms |\n"
         "|---|---|---|---|---|---|---|\n";
@@ -204,7 +204,9 @@ int office(int instances, std::uint64_t first_seed, int repeats, double limit, i
           Run r = solve(b, gp.problem, limit);
           times.push_back(r.result.wall_time_s);
           cpus.push_back(r.cpu_s);
+          const bool stopped = r.result.status == Status::time_limit;
           if (rep == 0) first = std::move(r);
+          if (stopped) break;  // a run stopped by the limit takes the limit again: not repeated
         }
         csv << op.seed << ',' << k << ',' << gp.problem.visits.size() << ',' << b << ','
             << to_string(first.result.status) << ',' << first.value << ',' << first.valid << ','
@@ -290,7 +292,8 @@ int optw(const std::string& dir, double limit, const std::vector<std::string>& b
   md << "\n|---|---|";
   for (std::size_t i = 0; i < backends.size(); ++i) md << "---|";
   md << '\n';
-  std::map<std::string, int> proven, proven_match, valid, runs;
+  std::map<std::string, int> proven, proven_match, valid, runs, at_known, bound_below;
+  std::map<std::string, double> gap_sum;
   for (const Known& k : known) {
     if (!rows.count(k.name)) continue;
     md << "| " << k.name << " | " << k.value << (k.proven == "yes" ? "*" : "") << " |";
@@ -303,6 +306,10 @@ int optw(const std::string& dir, double limit, const std::vector<std::string>& b
       const double value = std::stod(f[3]);
       ++runs[b];
       valid[b] += f[5] == "1";
+      at_known[b] += value >= k.value - 1e-6;
+      gap_sum[b] += 100.0 * (k.value - value) / k.value;
+      // A proven bound below a proven optimum would be a wrong bound.
+      if (!f[4].empty() && k.proven == "yes" && std::stod(f[4]) < k.value - 1e-6) ++bound_below[b];
       if (f[2] == "optimal") {
         ++proven[b];
         proven_match[b] += std::abs(value - k.value) < 1e-6 || k.proven != "yes";
@@ -316,9 +323,11 @@ int optw(const std::string& dir, double limit, const std::vector<std::string>& b
     }
     md << '\n';
   }
-  md << "\n| backend | runs | proven optimal | proven values equal to known.csv | checker-valid |\n|---|---|---|---|---|\n";
+  md << "\n| backend | runs | proven optimal | proven values equal to known.csv | files at the known value | "
+        "mean gap to known % | bounds below a proven known optimum | checker-valid |\n|---|---|---|---|---|---|---|---|\n";
   for (const std::string& b : backends)
     md << "| " << b << " | " << runs[b] << " | " << proven[b] << " | " << proven_match[b] << "/" << proven[b] << " | "
+       << at_known[b] << " | " << fixed(runs[b] ? gap_sum[b] / runs[b] : 0.0, 2) << " | " << bound_below[b] << " | "
        << valid[b] << "/" << runs[b] << " |\n";
   return 0;
 }
