@@ -348,15 +348,10 @@ MipResult Search::run(const std::optional<std::vector<double>>& start, BnbStats&
   stats_ = &stats;
   MipResult res;
   if (start) try_incumbent(*start);
-  // Before any LP: the bound of the box alone (min of each cost over its column's range).
-  double box = model_.lp.offset();
-  for (int j = 0; j < model_.lp.num_cols(); ++j) {
-    const double c = model_.lp.cost(j);
-    if (c > 0) box += c * root_lb_[static_cast<std::size_t>(j)];
-    else if (c < 0) box += c * root_ub_[static_cast<std::size_t>(j)];
-  }
+  // Before any LP: the bound of the box alone (no fixing has happened yet,
+  // so the root bounds are the model's).
   std::optional<Node> cur = Node{};
-  cur->bound = std::isnan(box) ? -kInf : box;
+  cur->bound = model_.lp.box_bound();
   bool warm = false;  // the LP holds the parent's basis already (plunging)
   bool complete = false;
   for (;;) {
