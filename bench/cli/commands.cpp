@@ -73,9 +73,15 @@ void add_backends(CLI::App& app) {
                 << (b.exact ? "exact" : "heuristic") << "\t" << b.description << '\n';
       if (with_options) {
         auto s = make_solver(b.name);
-        for (const auto& o : s->options())
-          std::cout << "    " << o.name << " (" << type_name(o.type) << ", default " << o.default_value
-                    << "): " << o.description << '\n';
+        for (const auto& o : s->options()) {
+          std::string type = type_name(o.type);
+          if (!o.choices.empty()) {
+            type = "one of";
+            for (std::size_t i = 0; i < o.choices.size(); ++i) type += (i ? "|" : " ") + o.choices[i];
+          }
+          std::cout << "    " << o.name << " (" << type << ", default " << o.default_value << "): " << o.description
+                    << '\n';
+        }
       }
     }
   });

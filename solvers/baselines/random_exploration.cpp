@@ -74,7 +74,6 @@ class RandomExploration final : public Solver {
     try {
       const auto specs = options();
       validate_params(name(), specs, opt.params);
-      validate_request_solver(name(), opt.params);
       fp = flexibility_params(opt.params);
       min_tasks = static_cast<int>(param_int(specs, opt.params, "min-tasks"));
       max_tasks = static_cast<int>(param_int(specs, opt.params, "max-tasks"));

@@ -1,5 +1,6 @@
 #include "exsched/solvers/options.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 
@@ -82,6 +83,11 @@ void validate_params(const std::string& backend, const std::vector<OptionSpec>& 
         break;
       }
       case OptionSpec::Type::text:
+        if (!s->choices.empty() && std::find(s->choices.begin(), s->choices.end(), v) == s->choices.end()) {
+          std::string known;
+          for (const auto& c : s->choices) known += (known.empty() ? "" : ", ") + c;
+          throw InputError(where + ": unknown value '" + v + "' (known: " + known + ")");
+        }
         break;
     }
   }

@@ -1,6 +1,7 @@
 // The Section 5 pipeline (Figure 1): restriction, request scheduling, gaps.
 #include "exsched/solvers/pipeline/pipeline.hpp"
 
+#include <optional>
 #include <sstream>
 #include <utility>
 
@@ -25,10 +26,23 @@ std::vector<OptionSpec> restriction_option_specs() {
   };
 }
 
+namespace {
+// The request schedulers of --request-solver, by option value.
+struct RequestSolver {
+  const char* name;
+  std::optional<MipEngine> mip;  // none: the exact order search
+};
+constexpr RequestSolver kRequestSolvers[] = {
+    {"exact", std::nullopt}, {"mip", MipEngine::ours}, {"cbc", MipEngine::cbc}, {"glpk", MipEngine::glpk}};
+}  // namespace
+
 OptionSpec request_solver_option_spec() {
-  return {"request-solver", OptionSpec::Type::text, "exact",
-          "how requests are scheduled as early as possible: exact (search over orders), mip (the request "
-          "MIP by our branch-and-bound), cbc or glpk (the same MIP by CBC or GLPK)"};
+  std::vector<std::string> names;
+  for (const RequestSolver& r : kRequestSolvers) names.emplace_back(r.name);
+  return OptionSpec::one_of("request-solver", "exact",
+                            "how requests are scheduled as early as possible: exact (search over orders), mip "
+                            "(the request MIP by our branch-and-bound), cbc or glpk (the same MIP by CBC or GLPK)",
+                            std::move(names));
 }
 
 std::vector<OptionSpec> pipeline_option_specs() {
@@ -46,21 +60,12 @@ FlexibilityParams flexibility_params(const Params& params) {
   return fp;
 }
 
-void validate_request_solver(const std::string& backend, const Params& params) {
-  auto it = params.find("request-solver");
-  if (it != params.end() && it->second != "exact" && it->second != "mip" && it->second != "cbc" &&
-      it->second != "glpk")
-    throw InputError("backend '" + backend + "': option 'request-solver': unknown value '" + it->second +
-                     "' (known: exact, mip, cbc, glpk)");
-}
-
 EarliestResult schedule_requests(const Problem& p, std::span<const TimedVisit> visits,
                                  const EarliestOptions& options, const Params& params) {
-  auto it = params.find("request-solver");
-  const std::string which = it == params.end() ? "exact" : it->second;
-  if (which == "mip") return schedule_earliest_mip(p, visits, options, MipEngine::ours);
-  if (which == "cbc") return schedule_earliest_mip(p, visits, options, MipEngine::cbc);
-  if (which == "glpk") return schedule_earliest_mip(p, visits, options, MipEngine::glpk);
+  const std::string which = param_text({request_solver_option_spec()}, params, "request-solver");
+  for (const RequestSolver& r : kRequestSolvers)
+    if (which == r.name && r.mip) return schedule_earliest_mip(p, visits, options, *r.mip);
+  // "exact", the default (validate_params has rejected anything else)
   return schedule_earliest(p, visits, options);
 }
 
@@ -100,7 +105,6 @@ class Pipeline final : public Solver {
     gap_opt.incumbent.reset();
     try {
       validate_params(name_, options(), opt.params);
-      validate_request_solver(name_, opt.params);
       if (gap_) {
         const auto own = gap_->options();
         for (const auto& [k, v] : opt.params)

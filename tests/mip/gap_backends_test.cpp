@@ -130,7 +130,9 @@ TEST(GapBackends, BudgetFormulationWhereExactAgreesWithBigM) {
   o.params = {{"formulation", "budget"}};
   const Result r = make_gap_solver("cbc")->solve(random_gap(1, shape_of(1)), o);
   EXPECT_EQ(r.status, Status::error);
-  EXPECT_NE(r.message.find("budget needs our subtour separation: mip only"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("option 'formulation': unknown value 'budget' (known: auto, big-m, time-flow)"),
+            std::string::npos)
+      << r.message;
 }
 
 TEST(GapBackends, MipCbcGlpkAgreeOnOptwLikeInstancesUpTo20Visits) {

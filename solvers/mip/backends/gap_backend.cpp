@@ -52,16 +52,20 @@ class MipGapSolver final : public Solver {
 
   std::vector<OptionSpec> options() const override {
     using T = OptionSpec::Type;
+    const bool ours = engine_ == Engine::ours;
     std::vector<OptionSpec> o = {
-        {"primal-start", T::text, "hill-climb",
-         "gap backend whose schedule starts the search (none, hill-climb, ils, sails)"},
+        OptionSpec::one_of("primal-start", "hill-climb", "gap backend whose schedule starts the search",
+                           {"none", "hill-climb", "ils", "sails"}),
         {"primal-start-time", T::real, "1", "seconds at most for the primal start (also capped at 5% of the limit)", 0, 1e6},
-        {"formulation", T::text, "auto",
-         engine_ == Engine::ours
-             ? "start-time model: big-m (t_i, big-M per arc), time-flow (start carried on arcs), budget (no "
-               "start times; exact only without binding windows, else big-m is built) or auto (budget where "
-               "exact, else big-m)"
-             : "start-time model: big-m (t_i, big-M per arc), time-flow (start carried on arcs) or auto (big-m)"},
+        ours ? OptionSpec::one_of("formulation", "auto",
+                                  "start-time model: big-m (t_i, big-M per arc), time-flow (start carried on "
+                                  "arcs), budget (no start times; exact only without binding windows, else "
+                                  "big-m is built) or auto (budget where exact, else big-m)",
+                                  {"auto", "big-m", "time-flow", "budget"})
+             : OptionSpec::one_of("formulation", "auto",
+                                  "start-time model: big-m (t_i, big-M per arc), time-flow (start carried on "
+                                  "arcs) or auto (big-m); budget needs our subtour separation (mip only)",
+                                  {"auto", "big-m", "time-flow"}),
     };
     if (engine_ == Engine::ours) {
       o.push_back({"cuts", T::boolean, "true", "separate subtour and clique cuts"});
@@ -71,7 +75,8 @@ class MipGapSolver final : public Solver {
       o.push_back({"plunge", T::boolean, "true", "depth-first plunging between best-bound picks"});
       o.push_back({"reliability", T::integer, "4", "observations before pseudocosts are trusted", 0, 1000});
       o.push_back({"strong-branching", T::integer, "0", "unreliable candidates tried per node (reliability branching; 0: most fractional)", 0, 1000});
-      o.push_back({"factor", T::text, "auto", "basis LU: auto, dense (Eigen) or sparse (KLU)"});
+      o.push_back(OptionSpec::one_of("factor", "auto", "basis LU: auto, dense (Eigen) or sparse (KLU)",
+                                     {"auto", "dense", "sparse"}));
     }
     return o;
   }
@@ -105,12 +110,9 @@ Result MipGapSolver::solve(const Problem& p, const SolveOptions& opt) {
     start_time = param_real(specs, opt.params, "primal-start-time");
     const std::string form = param_text(specs, opt.params, "formulation");
     const bool ours = engine_ == Engine::ours;
+    // validate_params has checked the text options against their choices.
     if (form == "time-flow") formulation = mip::GapFormulation::time_flow;
     else if (ours && (form == "budget" || form == "auto")) formulation = mip::GapFormulation::budget;
-    else if (form != "big-m" && form != "auto")
-      throw InputError("backend '" + name() + "': option 'formulation': expected " +
-                       (ours ? "auto, big-m, time-flow or budget" : "auto, big-m or time-flow") + ", got '" + form +
-                       "'" + (form == "budget" ? " (budget needs our subtour separation: mip only)" : ""));
     if (engine_ == Engine::ours) {
       cuts = param_bool(specs, opt.params, "cuts");
       bnb.root_cut_rounds = static_cast<int>(param_int(specs, opt.params, "root-cut-rounds"));
@@ -122,10 +124,7 @@ Result MipGapSolver::solve(const Problem& p, const SolveOptions& opt) {
       const std::string f = param_text(specs, opt.params, "factor");
       if (f == "dense") bnb.lp.factor = mip::FactorKind::dense;
       else if (f == "sparse") bnb.lp.factor = mip::FactorKind::sparse;
-      else if (f != "auto") throw InputError("backend '" + name() + "': option 'factor': expected auto, dense or sparse, got '" + f + "'");
     }
-    if (start_backend != "none" && start_backend != "hill-climb" && start_backend != "ils" && start_backend != "sails")
-      throw InputError("backend '" + name() + "': option 'primal-start': expected none, hill-climb, ils or sails, got '" + start_backend + "'");
   } catch (const InputError& e) {
     res.status = Status::error;
     res.message = e.what();

@@ -16,14 +16,13 @@ namespace exsched {
 /// minlength, flex-step, resolution: shared by the pipeline and the `random` baseline.
 std::vector<OptionSpec> restriction_option_specs();
 /// The option request-solver: how step 2 schedules the requests (values:
-/// exact, mip, cbc, glpk). Shared by the pipeline and the `random` baseline.
+/// exact, mip, cbc, glpk; validate_params rejects others). Shared by the
+/// pipeline and the `random` baseline.
 OptionSpec request_solver_option_spec();
 /// The restriction options plus request-solver.
 std::vector<OptionSpec> pipeline_option_specs();
 /// Reads the restriction options (validated beforehand) into FlexibilityParams.
 FlexibilityParams flexibility_params(const Params& params);
-/// Throws InputError naming `backend` unless request-solver's value is known.
-void validate_request_solver(const std::string& backend, const Params& params);
 /// Schedules `visits` in their windows as early as possible with the engine
 /// named by params' request-solver: `exact` is schedule_earliest() (the order
 /// search), `mip`/`cbc`/`glpk` the request MIP (solvers/mip) through our
