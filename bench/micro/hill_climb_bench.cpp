@@ -33,17 +33,13 @@ std::vector<Problem> office_intervals() {
 // offered the tasks that earlier gaps left), about 60 tasks in the building.
 std::vector<Problem> office_gaps() {
   std::vector<Problem> out;
-  for (const Problem& p : office_intervals()) {
-    const RestrictedRequests rr = restrict_requests(p, {}, {});
-    const EarliestResult er = schedule_earliest(p, rr.windows);
-    UsedVisits used(p);
-    for (const auto& sv : er.route) used.take(p, sv.visit);
-    for (const Gap& g : gaps_between(p, er.route)) {
-      GapProblem gp = make_gap_problem(p, g, used);
-      for (const auto& sv : hill_climb(gp.problem).route.visits) used.take(p, gp.parent[idx(sv.visit)]);
-      out.push_back(std::move(gp.problem));
-    }
-  }
+  const GapFill by_hill_climb = [](const GapProblem& gp) {
+    std::vector<VisitId> taken;
+    for (const auto& sv : hill_climb(gp.problem).route.visits) taken.push_back(gp.parent[idx(sv.visit)]);
+    return taken;
+  };
+  for (const Problem& p : office_intervals())
+    for (GapProblem& gp : interval_gaps(p, by_hill_climb).problems) out.push_back(std::move(gp.problem));
   return out;
 }
 

@@ -21,8 +21,6 @@
 #include "exsched/problem/check.hpp"
 #include "exsched/problem/formats.hpp"
 #include "exsched/problem/generators.hpp"
-#include "exsched/solvers/pipeline/earliest.hpp"
-#include "exsched/solvers/pipeline/flexibility.hpp"
 #include "exsched/solvers/pipeline/gaps.hpp"
 #include "exsched/solvers/registry.hpp"
 
@@ -34,6 +32,15 @@ std::string fixed(double x, int digits) {
   std::ostringstream os;
   os << std::fixed << std::setprecision(digits) << x;
   return os.str();
+}
+
+// A backend statistic as CSV text; empty when the backend does not report it.
+std::string stat(const Result& r, const std::string& key) {
+  const auto it = r.stats.find(key);
+  if (it == r.stats.end()) return "";
+  std::ostringstream s;
+  s << it->second;
+  return s.str();
 }
 
 double median(std::vector<double> v) {
@@ -77,11 +84,16 @@ Run solve(const std::string& spec, const Problem& p, double limit) {
     o.params[kv.substr(0, eq)] = kv.substr(eq + 1);
   }
   auto solver = make_gap_solver(name);
+  // Bad keys or values stop the run before any solve (validate_params checks
+  // types, ranges and the choices of text options).
+  try {
+    validate_params(name, solver->options(), o.params);
+  } catch (const InputError& e) {
+    throw InputError("backend spec '" + spec + "': " + e.what());
+  }
   const double c0 = thread_cpu_s();
   Run r{solver->solve(p, o)};
   r.cpu_s = thread_cpu_s() - c0;
-  if (r.result.status == Status::error && r.result.message.find("option") != std::string::npos)
-    throw InputError("backend spec '" + spec + "': " + r.result.message);
   if (has_schedule(r.result)) {
     const CheckReport rep = check(p, r.result.schedule);
     r.valid = rep.valid();
@@ -179,21 +191,17 @@ int office(int instances, std::uint64_t first_seed, int repeats, double limit, i
   }
   std::ofstream csv(csv_path);
   if (!csv) throw InputError(csv_path + ": cannot write");
-  csv << "instance,gap,visits,backend,status,reward,valid,latency_s,cpu_s\n";
+  csv << "instance,gap,visits,backend,status,reward,valid,latency_s,cpu_s,nodes,lp_iterations,root_time_s\n";
   int gaps = 0;
   for (int i = 0; i < instances; ++i) {
     OfficeParams op;
     op.seed = first_seed + static_cast<std::uint64_t>(i);
     const Problem p = generate_office(op);
-    const RestrictedRequests rr = restrict_requests(p, FlexibilityParams{}, EarliestOptions{});
-    if (rr.status != Status::optimal) continue;
-    const EarliestResult er = schedule_earliest(p, rr.windows);
-    if (er.route.empty()) continue;
-    UsedVisits used(p);
-    for (const ScheduledVisit& sv : er.route) used.take(p, sv.visit);
-    const std::vector<Gap> between = gaps_between(p, er.route);
-    for (std::size_t k = 0; k < between.size(); ++k) {
-      const GapProblem gp = make_gap_problem(p, between[k], used);
+    const IntervalGaps between = interval_gaps(p);
+    if (between.status != Status::optimal)
+      std::cerr << "office seed " << op.seed << " skipped: " << between.message << '\n';
+    for (std::size_t k = 0; k < between.problems.size(); ++k) {
+      const GapProblem& gp = between.problems[k];
       if (gp.problem.visits.empty()) continue;
       if (max_visits >= 0 && static_cast<int>(gp.problem.visits.size()) > max_visits) continue;
       ++gaps;
@@ -210,7 +218,8 @@ int office(int instances, std::uint64_t first_seed, int repeats, double limit, i
         }
         csv << op.seed << ',' << k << ',' << gp.problem.visits.size() << ',' << b << ','
             << to_string(first.result.status) << ',' << first.value << ',' << first.valid << ','
-            << fixed(median(times), 9) << ',' << fixed(median(cpus), 9) << '\n';
+            << fixed(median(times), 9) << ',' << fixed(median(cpus), 9) << ',' << stat(first.result, "nodes") << ','
+            << stat(first.result, "lp_iterations") << ',' << stat(first.result, "root_time_s") << '\n';
       }
     }
     csv.flush();

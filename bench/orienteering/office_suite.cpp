@@ -14,8 +14,6 @@
 
 #include "exsched/problem/check.hpp"
 #include "exsched/problem/generators.hpp"
-#include "exsched/solvers/pipeline/earliest.hpp"
-#include "exsched/solvers/pipeline/flexibility.hpp"
 #include "exsched/solvers/pipeline/gaps.hpp"
 #include "exsched/solvers/registry.hpp"
 #include "suites.hpp"
@@ -108,21 +106,17 @@ int run_office(const OfficeSuite& s) {
     OfficeParams op;
     op.seed = s.first_seed + static_cast<std::uint64_t>(i);
     const Problem p = generate_office(op);
-    const RestrictedRequests rr = restrict_requests(p, FlexibilityParams{}, EarliestOptions{});
-    if (rr.status != Status::optimal) throw InputError("office seed " + std::to_string(op.seed) + ": " + rr.message);
-    const EarliestResult er = schedule_earliest(p, rr.windows);
-    if (er.route.empty()) throw InputError("office seed " + std::to_string(op.seed) + ": " + er.message);
-    UsedVisits used(p);
-    for (const ScheduledVisit& sv : er.route) used.take(p, sv.visit);
-    const std::vector<Gap> between = gaps_between(p, er.route);
-    for (std::size_t k = 0; k < between.size(); ++k) {
-      const GapProblem gp = make_gap_problem(p, between[k], used);
+    const IntervalGaps between = interval_gaps(p);
+    if (between.status != Status::optimal)
+      throw InputError("office seed " + std::to_string(op.seed) + ": " + between.message);
+    for (std::size_t k = 0; k < between.problems.size(); ++k) {
+      const GapProblem& gp = between.problems[k];
       if (gp.problem.visits.empty()) continue;
       GapRun g;
       g.instance = op.seed;
       g.gap = k;
       g.visits = gp.problem.visits.size();
-      g.length = between[k].t_end - between[k].t_begin;
+      g.length = between.gaps[k].t_end - between.gaps[k].t_begin;
       for (const std::string& b : s.backends) measure(b, gp.problem, s.time_limit_s, s.repeats, g);
       if (s.reference_csv.empty()) {
         GapRun ref;

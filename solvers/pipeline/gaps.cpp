@@ -3,6 +3,9 @@
 
 #include <algorithm>
 
+#include "exsched/solvers/pipeline/earliest.hpp"
+#include "exsched/solvers/pipeline/flexibility.hpp"
+
 namespace exsched {
 
 std::vector<Gap> gaps_between(const Problem& p, const std::vector<ScheduledVisit>& requests) {
@@ -56,6 +59,32 @@ GapProblem make_gap_problem(const Problem& p, const Gap& gap, const UsedVisits& 
     g.parent.push_back(visit_id(i));
   }
   return g;
+}
+
+IntervalGaps interval_gaps(const Problem& p, const GapFill& fill) {
+  IntervalGaps out;
+  const RestrictedRequests rr = restrict_requests(p, FlexibilityParams{}, EarliestOptions{});
+  if (rr.status != Status::optimal) {
+    out.status = rr.status;
+    out.message = "request restriction: " + rr.message;
+    return out;
+  }
+  const EarliestResult er = schedule_earliest(p, rr.windows);
+  if (er.route.empty()) {
+    out.status = er.status == Status::optimal ? Status::error : er.status;
+    out.message = "request scheduling: " + er.message;
+    return out;
+  }
+  out.requests = er.route;
+  out.gaps = gaps_between(p, er.route);
+  UsedVisits used(p);
+  for (const ScheduledVisit& sv : er.route) used.take(p, sv.visit);
+  for (const Gap& g : out.gaps) {
+    out.problems.push_back(make_gap_problem(p, g, used));
+    if (fill)
+      for (VisitId v : fill(out.problems.back())) used.take(p, v);
+  }
+  return out;
 }
 
 }  // namespace exsched

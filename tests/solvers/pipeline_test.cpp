@@ -215,6 +215,61 @@ TEST(Pipeline, EveryRequestSolverGivesTheSameEarliestRequests) {
   }
 }
 
+// interval_gaps() (what the benchmarks solve gap by gap) forms the same gaps
+// as the pipeline: filled by the gap backend's schedules, they give the
+// pipeline's schedule visit for visit.
+TEST(Gaps, IntervalGapsAreThePipelinesGaps) {
+  auto pipeline = make_solver("hill-climb");
+  auto gap_backend = make_gap_solver("hill-climb");
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    const Problem p = office(seed);
+    const Result whole = pipeline->solve(p, {});
+    ASSERT_EQ(whole.status, Status::feasible) << whole.message;
+    std::vector<ScheduledVisit> from_gaps;
+    const IntervalGaps ig = interval_gaps(p, [&](const GapProblem& gp) {
+      std::vector<VisitId> taken;
+      if (gp.problem.visits.empty()) return taken;
+      const Result g = gap_backend->solve(gp.problem, {});
+      EXPECT_TRUE(has_schedule(g)) << g.message;
+      for (const ScheduledVisit& sv : g.schedule.routes.at(0).visits) {
+        taken.push_back(gp.parent[idx(sv.visit)]);
+        from_gaps.push_back({taken.back(), sv.start});
+      }
+      return taken;
+    });
+    ASSERT_EQ(ig.status, Status::optimal) << ig.message;
+    ASSERT_EQ(ig.gaps.size(), ig.requests.size() + 1);
+    ASSERT_EQ(ig.problems.size(), ig.gaps.size());
+    std::vector<ScheduledVisit> optional;
+    for (const ScheduledVisit& sv : whole.schedule.routes.at(0).visits)
+      if (!p.visit(sv.visit).required) optional.push_back(sv);
+    EXPECT_EQ(optional, from_gaps) << "seed " << seed;
+    EXPECT_GT(from_gaps.size(), 0u);
+  }
+  // Without a fill only the requests are used: every gap offers at least what
+  // it offers after earlier gaps took visits, and some later gap strictly more.
+  std::size_t fewer = 0;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    const Problem p = office(seed);
+    const IntervalGaps bare = interval_gaps(p);
+    const IntervalGaps filled = interval_gaps(p, [&](const GapProblem& gp) {
+      std::vector<VisitId> taken;
+      if (gp.problem.visits.empty()) return taken;
+      const Result g = gap_backend->solve(gp.problem, {});
+      for (const ScheduledVisit& sv : g.schedule.routes.at(0).visits) taken.push_back(gp.parent[idx(sv.visit)]);
+      return taken;
+    });
+    ASSERT_EQ(bare.problems.size(), filled.problems.size());
+    EXPECT_EQ(bare.problems[0].parent, filled.problems[0].parent);
+    for (std::size_t g = 0; g < bare.problems.size(); ++g) {
+      EXPECT_LE(filled.problems[g].parent.size(), bare.problems[g].parent.size());
+      fewer += filled.problems[g].parent.size() < bare.problems[g].parent.size();
+      for (VisitId v : bare.problems[g].parent) EXPECT_FALSE(p.visit(v).required);
+    }
+  }
+  EXPECT_GT(fewer, 0u);
+}
+
 TEST(Pipeline, JointlyInfeasibleRequestsAreReportedInfeasible) {
   Problem p = testing::figure3_problem();
   // Two requests, at L2 and at L3, both in [13, 14]: 13 minutes apart.
@@ -235,6 +290,12 @@ TEST(Pipeline, JointlyInfeasibleRequestsAreReportedInfeasible) {
   EXPECT_EQ(res.status, Status::infeasible);
   EXPECT_FALSE(has_schedule(res));
   EXPECT_NE(res.message.find("cannot all be done"), std::string::npos) << res.message;
+  // interval_gaps: no gaps, and the same reason.
+  const IntervalGaps ig = interval_gaps(p);
+  EXPECT_EQ(ig.status, Status::infeasible);
+  EXPECT_TRUE(ig.gaps.empty());
+  EXPECT_TRUE(ig.problems.empty());
+  EXPECT_NE(ig.message.find("request restriction: "), std::string::npos) << ig.message;
 }
 
 TEST(Pipeline, HugeProblemWithATinyTimeLimitReturnsQuickly) {

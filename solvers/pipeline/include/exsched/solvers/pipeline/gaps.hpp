@@ -1,11 +1,14 @@
 #pragma once
 // Section 5.2: with the requests fixed, the intervals of exploration between
 // them ("gaps"), each made its own Problem of optional visits only.
+#include <functional>
 #include <set>
+#include <string>
 #include <vector>
 
 #include "exsched/problem/problem.hpp"
 #include "exsched/problem/schedule.hpp"
+#include "exsched/solvers/solver.hpp"
 
 namespace exsched {
 
@@ -41,5 +44,27 @@ struct GapProblem {
 /// yet, not in a used mutex group, and that could fit the gap on their own
 /// (the others would only ever be excluded by any gap backend).
 GapProblem make_gap_problem(const Problem& p, const Gap& gap, const UsedVisits& used);
+
+/// Every gap of an interval as the pipeline forms it with its default options
+/// (Eqs. 1-2 with the default minlength, flex-step and resolution; the requests
+/// as early as possible by the exact order search), for the tools that solve
+/// the gaps one by one outside the pipeline (benchmarks).
+struct IntervalGaps {
+  Status status = Status::optimal;   // not optimal: steps 1-2 failed, `message` says why, no gaps
+  std::string message;
+  std::vector<ScheduledVisit> requests;  // the scheduled requests, in visiting order
+  std::vector<Gap> gaps;             // requests.size() + 1 gaps, in time order
+  std::vector<GapProblem> problems;  // problems[k] is gaps[k] (possibly without visits)
+};
+
+/// Visits that a gap's schedule took (parent ids), so that later gaps do not
+/// offer them (or their mutex groups) again.
+using GapFill = std::function<std::vector<VisitId>(const GapProblem&)>;
+
+/// Builds the gaps in time order. Without `fill`, only the requests count as
+/// used (every gap sees every other optional visit); with it, each gap is
+/// built after `fill` has been called on the ones before it, as the pipeline
+/// does with its gap backend's schedules.
+IntervalGaps interval_gaps(const Problem& p, const GapFill& fill = {});
 
 }  // namespace exsched
