@@ -27,7 +27,10 @@
 // In the ratio, Shift counts as at least the visit's duration and equal ratios
 // are broken at random (duration_floor, random_ties; insertion.hpp): a hallway
 // traversal on the robot's path costs no time and would otherwise always go
-// in first. Every random choice draws from one std::mt19937_64 seeded with
+// in first. The insertion step also inserts chains of up to chain_length
+// traversals, each starting where the one before it ends, as one unit
+// (insertion.hpp): the good office tours are such chains of hallways, each
+// poor alone. Every random choice draws from one std::mt19937_64 seeded with
 // SolveOptions::seed: same seed, same schedule (unless the time limit hits).
 #include <algorithm>
 #include <memory>
@@ -78,6 +81,12 @@ class IlsSolver final : public Solver {
          "with duration_floor, equal ratios are broken uniformly at random (seeded); false: the smaller "
          "Shift wins",
          0, 1},
+        {"chain_length", OptionSpec::Type::integer, "4",
+         "the insertion step also inserts chains of 2..chain_length traversals (each starting where the "
+         "one before it ends, at most one of a mutex group) as one unit, rated by (chain reward)^2 / "
+         "Shift, with duration_floor Shift at least the chain's duration (1: one visit at a time, the "
+         "paper)",
+         1, 8},
     };
   }
 
@@ -86,7 +95,7 @@ class IlsSolver final : public Solver {
   Result solve(const Problem& p, const SolveOptions& opt) override {
     const Deadline clock(opt.time_limit_s);
     if (const Support s = supports(p); !s.ok) return no_schedule(name(), Status::unsupported, s.reason, clock);
-    long long max_no_improve = 0, divisor = 0, restart_best = 0;
+    long long max_no_improve = 0, divisor = 0, restart_best = 0, chain_length = 1;
     bool random_start = false, r_below_tour_size = false, random_ties = false;
     InsertOptions ins;
     ins.skip_misfits = true;  // a visit that fits nowhere is not tried again in the same step (insertion.hpp)
@@ -99,11 +108,16 @@ class IlsSolver final : public Solver {
       restart_best = param_int(options(), opt.params, "restart_best");
       ins.shift_at_least_duration = param_bool(options(), opt.params, "duration_floor");
       random_ties = param_bool(options(), opt.params, "random_ties");
+      chain_length = param_int(options(), opt.params, "chain_length");
     } catch (const InputError& e) {
       return no_schedule(name(), Status::error, e.what(), clock);
     }
 
     const GapData data(p);
+    const Chains chains(data, static_cast<std::size_t>(chain_length));
+    if (!chains.empty()) ins.chains = &chains;
+    const std::vector<Node> order = bounded_order(data);  // the same for every insertion step
+    ins.order = &order;
     Solution current(data);
     if (!current.feasible())
       return no_schedule(name(), Status::infeasible,

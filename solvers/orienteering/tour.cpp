@@ -116,21 +116,6 @@ SpliceEval Tour::evaluate(std::size_t a, std::size_t b, std::span<const Node> mi
   return e;
 }
 
-bool Tour::fits(std::size_t a, std::size_t b, const Segment& middle, Time* shift) const {
-  const GapData& d = *d_;
-  Time arrive_b;
-  if (middle.empty) {
-    arrive_b = depart_before(a) + d.travel(site_before(a), site_at(b));
-  } else {
-    const Time arrive = depart_before(a) + d.travel(site_before(a), middle.first_site);
-    if (!middle.ok || arrive > middle.L + kEps) return false;
-    arrive_b = std::max(arrive, middle.A) + middle.B + d.travel(middle.last_site, site_at(b));
-  }
-  if (shift) *shift = arrive_b - arrive_[b];
-  if (b == seq_.size()) return arrive_b <= d.robot(robot_).t_end + kEps;
-  return std::max(arrive_b, d.open(seq_[b])) - start_[b] <= max_shift_[b] + kEps;
-}
-
 void Tour::splice(std::size_t a, std::size_t b, std::span<const Node> middle) {
   seq_.erase(seq_.begin() + static_cast<std::ptrdiff_t>(a), seq_.begin() + static_cast<std::ptrdiff_t>(b));
   seq_.insert(seq_.begin() + static_cast<std::ptrdiff_t>(a), middle.begin(), middle.end());

@@ -85,8 +85,34 @@ TEST(Sails, FindsTheOptimumOfThePaperExample) {
 SolveOptions paper_ils() {
   SolveOptions o;
   o.params = {{"max_no_improve", "150"},       {"random_start", "false"}, {"r_below_tour_size", "false"},
-              {"restart_best", "0"},           {"duration_floor", "false"}, {"random_ties", "false"}};
+              {"restart_best", "0"},           {"duration_floor", "false"}, {"random_ties", "false"},
+              {"chain_length", "1"}};
   return o;
+}
+
+TEST(Ils, InsertsAChainWhereOneVisitAtATimeCannotBuildIt) {
+  // testing::chain_gap(): one visit at a time, the search is stuck at D, H1
+  // (11); the chain H1 H2 H3 (or back along it) as one insertion earns 12,
+  // the optimum, every seed. Same seed, same schedule.
+  const Problem p = testing::chain_gap();
+  for (std::uint64_t seed : {1u, 2u, 3u, 4u}) {
+    SolveOptions single;
+    single.seed = seed;
+    single.params["chain_length"] = "1";
+    const Result a = make_gap_solver("ils")->solve(p, single);
+    expect_valid(p, a);
+    EXPECT_DOUBLE_EQ(a.objective[0], 11.0) << "seed " << seed;
+    for (const char* k : {"2", "3", "4"}) {
+      SolveOptions o;
+      o.seed = seed;
+      if (std::string(k) != "4") o.params["chain_length"] = k;
+      const Result b = make_gap_solver("ils")->solve(p, o);
+      expect_valid(p, b);
+      EXPECT_DOUBLE_EQ(b.objective[0], 12.0) << "seed " << seed << " chain_length " << k;
+      EXPECT_EQ(b.schedule.routes[0].visits.size(), 3u);
+      EXPECT_EQ(make_gap_solver("ils")->solve(p, o).schedule, b.schedule);
+    }
+  }
 }
 
 TEST(Ils, InsertsByRewardSquaredOverShiftOnThePaperExample) {

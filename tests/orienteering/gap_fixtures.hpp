@@ -70,4 +70,43 @@ inline Problem random_gap(std::uint64_t seed, const GapShape& g = {}) {
   return p;
 }
 
+/// A gap where greedy single insertion cannot build the optimum but inserting
+/// a chain can. Sites on a line: 4 at x = -2, home 0 at x = 0, then 1, 2, 3;
+/// the robot leaves home at 0 and is back by 6. Hallways (each direction a
+/// visit, the two in one mutex group), traversal time = length = travel:
+///   D  0-4 (length 2, reward 7), H1 0-1, H2 1-2, H3 2-3 (length 1, reward 4 each).
+/// Alone D rates 7^2 / 4 (Shift 4: there and back), H1 4^2 / 2, H2 and H3
+/// less, so the greedy takes D, then H1: reward 11, and no shake gets out of
+/// it (a shake removes one of the two, the same greedy puts it back). The
+/// chain H1 H2 H3 (or back along it) earns 12 in exactly the 6 minutes and
+/// rates 12^2 / 6.
+inline Problem chain_gap() {
+  Problem p;
+  p.name = "chain-gap";
+  for (double x : {0.0, 1.0, 2.0, 3.0, -2.0}) p.sites.push_back({name_of("x", p.sites.size()), x, 0.0});
+  TravelSpec spec;
+  spec.kind = TravelSpec::Kind::euclidean;
+  spec.decimals = -1;
+  p.travel = std::make_shared<const Travel>(make_travel(p.sites, spec));
+  p.robots = {Robot{"robot", site_id(0), site_id(0), 0.0, 6.0}};
+  const auto hallway = [&](const char* name, std::size_t a, std::size_t b, double length, double reward) {
+    for (int dir = 0; dir < 2; ++dir) {
+      Visit v;
+      v.name = std::string(name) + (dir == 0 ? "" : "r");
+      v.from = site_id(dir == 0 ? a : b);
+      v.to = site_id(dir == 0 ? b : a);
+      v.duration = length;
+      v.reward = Reward::constant(reward);
+      v.mutex = static_cast<int>(p.visits.size() / 2);
+      p.visits.push_back(v);
+    }
+  };
+  hallway("D", 0, 4, 2.0, 7.0);
+  hallway("H1", 0, 1, 1.0, 4.0);
+  hallway("H2", 1, 2, 1.0, 4.0);
+  hallway("H3", 2, 3, 1.0, 4.0);
+  p.objectives = {{ObjectiveKind::optional_reward, "reward"}};
+  return p;
+}
+
 }  // namespace exsched::testing

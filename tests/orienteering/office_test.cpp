@@ -39,11 +39,17 @@ TEST(OfficeGaps, ValidAndAtLeastHillClimbingInTotal) {
     for (ExplorationReward er : {ExplorationReward::informed, ExplorationReward::uniform}) {
       for (const Problem& g : office_gaps(seed, er)) {
         ++gaps;
-        for (const std::string b : {"hill-climb", "ils", "sails"}) {
+        for (const char* label : {"hill-climb", "ils", "ils-single", "sails"}) {
+          const std::string b = label;
           SolveOptions o;
           o.seed = seed;
+          std::string backend = b;
           if (b == "sails") o.params["max_no_improve"] = "500";
-          const Result r = make_gap_solver(b)->solve(g, o);
+          if (b == "ils-single") {
+            o.params["chain_length"] = "1";  // one visit at a time, the search before chains
+            backend = "ils";
+          }
+          const Result r = make_gap_solver(backend)->solve(g, o);
           ASSERT_TRUE(r.status == Status::feasible || r.status == Status::optimal) << b << ": " << r.message;
           const CheckReport rep = check(g, r.schedule);
           ASSERT_TRUE(rep.valid()) << b << ": " << rep.violations.front().message;
@@ -55,7 +61,11 @@ TEST(OfficeGaps, ValidAndAtLeastHillClimbingInTotal) {
   }
   ASSERT_GT(gaps, 10);
   EXPECT_GE(total["ils"], total["hill-climb"]);
-  EXPECT_GE(total["sails"], total["ils"]);
+  EXPECT_GE(total["ils-single"], total["hill-climb"]);
+  EXPECT_GE(total["sails"], total["ils-single"]);
+  // The chain insertion (ils's default) earns more than one visit at a time
+  // (and, here, than sails with 500 idle iterations).
+  EXPECT_GT(total["ils"], total["ils-single"]);
 }
 
 TEST(OfficeGaps, SkippingMisfitsInsertsWhatAFullGreedyInserts) {
@@ -76,6 +86,15 @@ TEST(OfficeGaps, SkippingMisfitsInsertsWhatAFullGreedyInserts) {
       o.skip_misfits = false;
       insert_greedy(plain, Deadline(1e9), o);
       EXPECT_EQ(fast.tour(0).visits(), plain.tour(0).visits()) << "office seed " << seed;
+      // The same holds for the chains: one that fits nowhere or holds a
+      // visit that may not be added stays out.
+      const Chains chains(d, 4);
+      o.chains = &chains;
+      Solution fast_chains(d), plain_chains(d);
+      insert_greedy(plain_chains, Deadline(1e9), o);
+      o.skip_misfits = true;
+      insert_greedy(fast_chains, Deadline(1e9), o);
+      EXPECT_EQ(fast_chains.tour(0).visits(), plain_chains.tour(0).visits()) << "office seed " << seed;
       ++gaps;
     }
   }
@@ -95,9 +114,15 @@ TEST(OfficeGaps, IlsFindsTheChainThatTheFirstLongHallwayBlocks) {
   ASSERT_EQ(g.visits.size(), 9u);
   SolveOptions no_ties;
   no_ties.params["random_ties"] = "false";
+  no_ties.params["chain_length"] = "1";
   const Result a = make_gap_solver("ils")->solve(g, no_ties);
   ASSERT_TRUE(check(g, a.schedule).valid());
   EXPECT_DOUBLE_EQ(a.objective.at(0), 16.0);
+  // The chain insertion finds it without random ties too.
+  no_ties.params.erase("chain_length");
+  const Result c = make_gap_solver("ils")->solve(g, no_ties);
+  ASSERT_TRUE(check(g, c.schedule).valid());
+  EXPECT_DOUBLE_EQ(c.objective.at(0), 23.0);
   for (std::uint64_t seed : {1u, 2u, 3u, 4u, 5u}) {
     SolveOptions o;
     o.seed = seed;
@@ -105,6 +130,32 @@ TEST(OfficeGaps, IlsFindsTheChainThatTheFirstLongHallwayBlocks) {
     ASSERT_TRUE(check(g, r.schedule).valid());
     EXPECT_DOUBLE_EQ(r.objective.at(0), 23.0) << "seed " << seed;
   }
+}
+
+TEST(OfficeGaps, ChainLengthOneIsTheSearchBeforeChains) {
+  // Per office interval (seeds 1-20, informed reward, solver seed 1, the gaps
+  // of results/orienteering/office-gaps.md), the total reward `ils` earned
+  // before the chain insertion existed; chain_length=1 must reproduce it.
+  const double before[20] = {192, 154, 198, 200, 166, 205, 165, 201, 185, 181,
+                             193, 200, 209, 176, 174, 188, 195, 176, 196, 189};
+  double single_total = 0, chain_total = 0;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    double single = 0, chained = 0;
+    for (const Problem& g : office_gaps(seed, ExplorationReward::informed)) {
+      SolveOptions o;
+      o.params = {{"chain_length", "1"}};  // one visit at a time
+      const Result a = make_gap_solver("ils")->solve(g, o);
+      const Result b = make_gap_solver("ils")->solve(g, SolveOptions{});
+      ASSERT_TRUE(check(g, a.schedule).valid());
+      ASSERT_TRUE(check(g, b.schedule).valid());
+      single += a.objective.at(0);
+      chained += b.objective.at(0);
+    }
+    EXPECT_DOUBLE_EQ(single, before[seed - 1]) << "office seed " << seed;
+    single_total += single;
+    chain_total += chained;
+  }
+  EXPECT_GT(chain_total, single_total);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <vector>
 
+#include "exsched/orienteering/insertion.hpp"
 #include "exsched/problem/check.hpp"
 #include "exsched/problem/formats.hpp"
 #include "exsched/solvers/registry.hpp"
@@ -43,6 +44,8 @@ TEST(OptwFiles, IlsAndSailsAreValidAndBeatHillClimbingOnAverage) {
   double hc = 0, ils = 0, sails = 0;
   for (const auto& f : files) {
     const Problem p = read_problem(f.string());
+    // Point visits only: no chains, so `ils`'s chain insertion changes nothing here.
+    EXPECT_TRUE(orienteering::Chains(orienteering::GapData(p), 4).empty()) << f.filename().string();
     hc += solve_valid("hill-climb", p, 10.0, f.filename().string());
     ils += solve_valid("ils", p, 0.3, f.filename().string());
     sails += solve_valid("sails", p, 0.15, f.filename().string());

@@ -210,6 +210,138 @@ TEST(Insertion, TheRatioBoundChangesNoChoice) {
   }
 }
 
+// Whether robot 0 can do the run alone (as Chains requires).
+bool alone(const GapData& d, const Segment& seg) {
+  const RobotEnds& e = d.robot(0);
+  const Time arrive = e.t_begin + d.travel(e.start, seg.first_site);
+  return arrive <= seg.L + kEps &&
+         std::max(arrive, seg.A) + seg.B + d.travel(seg.last_site, e.end) <= e.t_end + kEps;
+}
+
+TEST(Chains, RunsOfConsecutiveTraversalsInDistinctGroupsByBound) {
+  std::size_t total = 0;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    testing::GapShape shape;
+    shape.visits = 40;
+    shape.traversal = 0.8;
+    shape.budget = 300;
+    const Problem p = testing::random_gap(seed, shape);
+    const GapData d(p);
+    EXPECT_TRUE(Chains(d, 1).empty());
+    const Chains ch(d, 4);
+    total += ch.size();
+    std::size_t pairs = 0;
+    double last_bound = kInfTime;
+    for (std::size_t c = 0; c < ch.size(); ++c) {
+      const auto m = ch.chain(c);
+      ASSERT_GE(m.size(), 2u);
+      ASSERT_LE(m.size(), 4u);
+      pairs += m.size() == 2 ? 1 : 0;
+      Segment seg;
+      double reward = 0.0;
+      Time duration = 0.0;
+      for (std::size_t i = 0; i < m.size(); ++i) {
+        EXPECT_TRUE(d.usable(m[i]));
+        EXPECT_NE(d.from(m[i]), d.to(m[i]));
+        if (i > 0) {
+          EXPECT_EQ(d.from(m[i]), d.to(m[i - 1]));
+        }
+        for (std::size_t j = 0; j < i; ++j) {
+          EXPECT_NE(m[i], m[j]);
+          if (d.group(m[i]) >= 0) {
+            EXPECT_NE(d.group(m[i]), d.group(m[j]));
+          }
+        }
+        seg = seg.then(d, Segment::of(d, m[i]));
+        reward += d.best_reward(m[i]);
+        duration += d.duration(m[i]);
+      }
+      EXPECT_TRUE(seg.ok);
+      EXPECT_TRUE(alone(d, seg));
+      EXPECT_DOUBLE_EQ(ch.segment(c).B, seg.B);
+      EXPECT_DOUBLE_EQ(ch.segment(c).L, seg.L);
+      EXPECT_DOUBLE_EQ(ch.best_reward(c), reward);
+      EXPECT_DOUBLE_EQ(ch.duration(c), duration);
+      const double bound = insertion_ratio(reward, duration);
+      EXPECT_LE(bound, last_bound);  // highest bound first
+      last_bound = bound;
+    }
+    // Every possible pair is there.
+    std::size_t expected = 0;
+    for (Node a : d.candidates())
+      for (Node b : d.candidates()) {
+        if (a == b || d.from(a) == d.to(a) || d.from(b) == d.to(b) || d.to(a) != d.from(b)) continue;
+        if (d.group(a) >= 0 && d.group(a) == d.group(b)) continue;
+        const Segment seg = Segment::of(d, a).then(d, Segment::of(d, b));
+        if (seg.ok && alone(d, seg)) ++expected;
+      }
+    EXPECT_EQ(pairs, expected) << "seed " << seed;
+  }
+  EXPECT_GT(total, 50u) << "too few chains: the test does not exercise them";
+}
+
+TEST(Insertion, AChainGoesInWhereNoSingleVisitCan) {
+  const Problem p = testing::chain_gap();
+  const GapData d(p);
+  InsertOptions o;
+  o.shift_at_least_duration = true;
+  o.skip_misfits = true;
+  Solution single(d);
+  insert_greedy(single, Deadline(1e9), o);
+  EXPECT_DOUBLE_EQ(single.reward(), 11.0);  // D, then H1
+  const Chains ch(d, 4);
+  o.chains = &ch;
+  Solution chained(d);
+  EXPECT_EQ(insert_greedy(chained, Deadline(1e9), o), 3u);
+  EXPECT_DOUBLE_EQ(chained.reward(), 12.0);
+  std::vector<std::string> names;
+  for (Node v : chained.tour(0).visits()) names.push_back(p.visits[static_cast<std::size_t>(v)].name);
+  EXPECT_EQ(names, (std::vector<std::string>{"H1", "H2", "H3"}));  // ties go to the smaller Shift, then the first
+  EXPECT_TRUE(check(p, to_schedule(chained)).valid());
+  // Without the floor (the paper's ratio) the chain wins too.
+  o.shift_at_least_duration = false;
+  Solution raw(d);
+  insert_greedy(raw, Deadline(1e9), o);
+  EXPECT_DOUBLE_EQ(raw.reward(), 12.0);
+}
+
+TEST(Insertion, ChainsKeepToursFeasibleWithWindowsAndTimeDependentRewards) {
+  // Random gaps full of traversals, windows, rounded-down travel and
+  // piecewise rewards: whatever the step inserts (chains included) is a tour
+  // the checker accepts, and its bookkeeping matches re-timing from scratch.
+  std::size_t chain_inserts = 0;
+  for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+    testing::GapShape shape;
+    shape.visits = 40;
+    shape.traversal = 0.8;
+    shape.budget = 300;
+    shape.piecewise = seed % 2 ? 0.5 : 0.0;
+    const Problem p = testing::random_gap(seed, shape);
+    const GapData d(p);
+    const Chains ch(d, 4);
+    std::mt19937_64 rng(seed);
+    for (bool floor : {false, true}) {
+      Solution s(d), plain(d);
+      InsertOptions o;
+      o.shift_at_least_duration = floor;
+      o.rng = &rng;
+      insert_greedy(plain, Deadline(1e9), o);
+      o.chains = &ch;
+      const std::size_t n = insert_greedy(s, Deadline(1e9), o);
+      EXPECT_EQ(n, s.visit_count());
+      ASSERT_TRUE(s.feasible());
+      Tour again(d, 0);
+      again.assign(s.tour(0).visits());
+      EXPECT_TRUE(again.feasible());
+      EXPECT_NEAR(again.reward(), s.reward(), 1e-9);
+      const CheckReport rep = check(p, to_schedule(s));
+      ASSERT_TRUE(rep.valid()) << "seed " << seed << ": " << rep.violations.front().message;
+      if (s.tour(0).visits() != plain.tour(0).visits()) ++chain_inserts;
+    }
+  }
+  EXPECT_GT(chain_inserts, 5u) << "the chains never changed a tour: the test does not exercise them";
+}
+
 TEST(Solution, AtMostOneVisitOfAMutexGroup) {
   testing::GapShape shape;
   shape.mutex = 1.0;  // every visit in a pair or run with the previous one

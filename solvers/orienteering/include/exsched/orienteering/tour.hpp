@@ -110,4 +110,20 @@ class Tour {
   bool feasible_ = true;
 };
 
+// Inline: the insertion step of `ils` calls it for every chain at every position.
+inline bool Tour::fits(std::size_t a, std::size_t b, const Segment& middle, Time* shift) const {
+  const GapData& d = *d_;
+  Time arrive_b;
+  if (middle.empty) {
+    arrive_b = depart_before(a) + d.travel(site_before(a), site_at(b));
+  } else {
+    const Time arrive = depart_before(a) + d.travel(site_before(a), middle.first_site);
+    if (!middle.ok || arrive > middle.L + kEps) return false;
+    arrive_b = std::max(arrive, middle.A) + middle.B + d.travel(middle.last_site, site_at(b));
+  }
+  if (shift) *shift = arrive_b - arrive_[b];
+  if (b == seq_.size()) return arrive_b <= d.robot(robot_).t_end + kEps;
+  return std::max(arrive_b, d.open(seq_[b])) - start_[b] <= max_shift_[b] + kEps;
+}
+
 }  // namespace exsched::orienteering
