@@ -34,6 +34,15 @@ std::string fixed(double x, int digits) {
   return os.str();
 }
 
+// --primal-start: the start every backend gets unless its spec names one
+// (empty: each backend's default).
+std::string g_primal_start;
+
+std::string primal_start_text() {
+  if (!g_primal_start.empty()) return g_primal_start;
+  return param_text(make_gap_solver("mip")->options(), {}, "primal-start") + " (the default)";
+}
+
 // A backend statistic as CSV text; empty when the backend does not report it.
 std::string stat(const Result& r, const std::string& key) {
   const auto it = r.stats.find(key);
@@ -84,6 +93,9 @@ Run solve(const std::string& spec, const Problem& p, double limit) {
     o.params[kv.substr(0, eq)] = kv.substr(eq + 1);
   }
   auto solver = make_gap_solver(name);
+  if (!g_primal_start.empty() && !o.params.count("primal-start"))
+    for (const OptionSpec& s : solver->options())
+      if (s.name == "primal-start") o.params["primal-start"] = g_primal_start;
   // Bad keys or values stop the run before any solve (validate_params checks
   // types, ranges and the choices of text options).
   try {
@@ -161,8 +173,9 @@ void office_summary(const std::string& csv_path, const std::string& md_path, con
      << gaps.size() << " non-empty gaps from " << instances << " office intervals (seeds " << first_seed << ".."
      << first_seed + static_cast<std::uint64_t>(instances) - 1 << "), " << fixed(n > 0 ? visits / n : 0, 1)
      << " candidate tasks per gap on average. Latency per gap: median of " << repeats
-     << " identical solves (runs stopped by the time limit are not repeated; wall time of the whole backend call: model, hill-climb start, solve; "
-        "CPU: the thread's CPU time for the same call), all backends on the same gap one after the other.\n\n"
+     << " identical solves (runs stopped by the time limit are not repeated; wall time of the whole backend call: model, primal start, solve; "
+        "CPU: the thread's CPU time for the same call), all backends on the same gap one after the other. "
+        "Primal start of every backend: " << primal_start_text() << ".\n\n"
      << "| backend | optimal | checker-valid | median latency ms | mean latency ms | max latency ms | median CPU ms |\n"
         "|---|---|---|---|---|---|---|\n";
   for (const std::string& b : backends) {
@@ -294,7 +307,7 @@ int optw(const std::string& dir, double limit, const std::vector<std::string>& b
   std::ofstream md(md_path);
   md << "# The OPTW files, exact backends at " << limit << " s per run\n\nCommand:\n\n    " << command
      << "\n\nOne thread each, the same gap orienteering model (big-M formulation) for every backend, "
-        "hill-climb as the primal start. `value` is the checker's objective of the returned schedule; "
+     << primal_start_text() << " as the primal start. `value` is the checker's objective of the returned schedule; "
         "`gap` = (bound - value) / value. known = ../shared/instances/optw/known.csv (* = proven optimal there).\n\n"
      << "| instance | known |";
   for (const std::string& b : backends) md << ' ' << b << " |";
@@ -362,6 +375,8 @@ int main(int argc, char** argv) {
   of->add_option("--summary", office_md);
   int max_visits = -1;
   of->add_option("--max-visits", max_visits, "skip gaps with more candidate tasks than this (-1: none; for profiling)");
+  of->add_option("--primal-start", g_primal_start,
+                 "primal start of every backend whose spec does not set primal-start (default: the backends' own)");
   bool summary_only = false;
   of->add_flag("--summary-only", summary_only, "recompute the summary from the CSV without solving");
   auto* op = app.add_subcommand("optw", "the OPTW files against known.csv");
@@ -375,6 +390,8 @@ int main(int argc, char** argv) {
   op->add_option("--only", only, "comma-separated instance names (default: all of known.csv)");
   op->add_option("--csv", csv);
   op->add_option("--summary", md);
+  op->add_option("--primal-start", g_primal_start,
+                 "primal start of every backend whose spec does not set primal-start (default: the backends' own)");
   op->add_flag("--resume", resume, "skip the (instance, backend) rows already in the CSV");
   CLI11_PARSE(app, argc, argv);
   try {

@@ -54,9 +54,13 @@ class MipGapSolver final : public Solver {
     using T = OptionSpec::Type;
     const bool ours = engine_ == Engine::ours;
     std::vector<OptionSpec> o = {
-        OptionSpec::one_of("primal-start", "hill-climb", "gap backend whose schedule starts the search",
+        OptionSpec::one_of("primal-start", "ils", "gap backend whose schedule starts the search",
                            {"none", "hill-climb", "ils", "sails"}),
         {"primal-start-time", T::real, "1", "seconds at most for the primal start (also capped at 5% of the limit)", 0, 1e6},
+        {"primal-start-idle", T::integer, "20",
+         "ils or sails as the primal start: stop after this many iterations without a better solution (their "
+         "max_no_improve)",
+         1, 1e9},
         ours ? OptionSpec::one_of("formulation", "auto",
                                   "start-time model: big-m (t_i, big-M per arc), time-flow (start carried on "
                                   "arcs), budget (no start times; exact only without binding windows, else "
@@ -101,6 +105,7 @@ Result MipGapSolver::solve(const Problem& p, const SolveOptions& opt) {
   const auto specs = options();
   std::string start_backend;
   double start_time = 1.0;
+  long long start_idle = 20;
   mip::BnbOptions bnb;
   bool cuts = true;
   mip::GapFormulation formulation = mip::GapFormulation::big_m;
@@ -108,6 +113,7 @@ Result MipGapSolver::solve(const Problem& p, const SolveOptions& opt) {
     validate_params(name(), specs, opt.params);
     start_backend = param_text(specs, opt.params, "primal-start");
     start_time = param_real(specs, opt.params, "primal-start-time");
+    start_idle = param_int(specs, opt.params, "primal-start-idle");
     const std::string form = param_text(specs, opt.params, "formulation");
     const bool ours = engine_ == Engine::ours;
     // validate_params has checked the text options against their choices.
@@ -171,6 +177,7 @@ Result MipGapSolver::solve(const Problem& p, const SolveOptions& opt) {
       double limit = start_time;
       if (std::isfinite(opt.time_limit_s)) limit = std::min(limit, 0.05 * opt.time_limit_s);
       sub.time_limit_s = limit;
+      if (start_backend == "ils" || start_backend == "sails") sub.params["max_no_improve"] = std::to_string(start_idle);
       const Result h = heuristic->solve(p, sub);
       if (has_schedule(h)) offer(h.schedule);
     } catch (const InputError& e) {

@@ -400,7 +400,10 @@ MipResult Search::run(const std::optional<std::vector<double>>& start, BnbStats&
         stats.root_time_s = elapsed();
         // Drop the root cuts that ended inactive (basic slack), before any
         // basis is stored in a node: stored bases must keep their row indices.
-        if (alive) {
+        // A root that will not branch (integral, or pruned by its bound) ends
+        // here, and the re-solve of the smaller LP would be wasted.
+        if (alive && !prunable(obj) && is_fractional(model_, std::vector<double>(lp_.x().begin(), lp_.x().end()),
+                                                     opt_.integrality_tol)) {
           const LpBasis b = lp_.basis();
           std::vector<int> inactive;
           for (int i = model_.lp.num_rows(); i < lp_.num_rows(); ++i)

@@ -60,7 +60,7 @@ struct LpOptions {
   double harris_primal_tol = 5e-9;  // Harris relaxation of the primal ratio test
   double harris_dual_tol = 5e-9;    // Harris relaxation of the dual ratio test
   int refactor_interval = 100;    // eta updates between two fresh LU factorisations
-  int dense_limit = 64;           // FactorKind::automatic: dense LU below this many rows
+  int dense_limit = 16;           // FactorKind::automatic: dense LU below this many rows
   FactorKind factor = FactorKind::automatic;
   std::int64_t iteration_limit = -1;  // per solve() call; -1 none
   bool perturb = true;            // random cost perturbation against dual degeneracy
