@@ -81,9 +81,7 @@ class RandomExploration final : public Solver {
         throw InputError("backend 'random': option 'max-tasks': " + std::to_string(max_tasks) +
                          " < min-tasks " + std::to_string(min_tasks));
     } catch (const InputError& e) {
-      res.status = Status::error;
-      res.message = e.what();
-      return res;
+      return no_schedule(name(), Status::error, e.what(), deadline);
     }
     EarliestOptions search{opt.node_limit, &deadline, false};
     const RestrictedRequests rr = restrict_requests(p, fp, search);

@@ -40,6 +40,15 @@ bool has_schedule(const Result& r) {
   }
 }
 
+Result no_schedule(const std::string& backend, Status status, std::string message, const Deadline& clock) {
+  Result r;
+  r.status = status;
+  r.backend = backend;
+  r.message = std::move(message);
+  r.wall_time_s = clock.elapsed_s();
+  return r;
+}
+
 Support Solver::supports(const Problem&) const { return {}; }
 
 Deadline::Deadline(double seconds) : start_(std::chrono::steady_clock::now()), limit_s_(seconds) {}

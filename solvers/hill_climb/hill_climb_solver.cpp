@@ -42,15 +42,9 @@ class HillClimbSolver final : public Solver {
       hc.reward_at_start = param_bool(specs, opt.params, "reward-at-start");
       trace = param_bool(specs, opt.params, "trace");
     } catch (const InputError& e) {
-      res.status = Status::error;
-      res.message = e.what();
-      return res;
+      return no_schedule(name(), Status::error, e.what(), deadline);
     }
-    if (const Support s = supports(p); !s.ok) {
-      res.status = Status::unsupported;
-      res.message = s.reason;
-      return res;
-    }
+    if (const Support s = supports(p); !s.ok) return no_schedule(name(), Status::unsupported, s.reason, deadline);
     std::vector<HillClimbStep> steps;
     HillClimbOutcome out = hill_climb(p, hc, trace ? &steps : nullptr, &deadline);
     for (std::size_t k = 0; k < steps.size(); ++k)

@@ -78,6 +78,14 @@ bool Incumbent::offer(const Solution& s, double v) {
   return true;
 }
 
+std::optional<Status> stop_reason(const Incumbent& inc, double bound, const Deadline& clock, long long iterations,
+                                  const SolveOptions& opt) {
+  if (inc.value() >= bound - kEps) return Status::optimal;  // every usable visit (best of each mutex group) is in
+  if (clock.expired()) return Status::time_limit;
+  if (opt.node_limit >= 0 && iterations >= opt.node_limit) return Status::node_limit;
+  return std::nullopt;
+}
+
 Result make_result(const std::string& backend, const Problem& p, const Incumbent& inc, Status status,
                    std::map<std::string, double> stats, const Deadline& clock, std::string message) {
   Result r;
@@ -110,15 +118,6 @@ Result make_result(const std::string& backend, const Problem& p, const Incumbent
   stats["visits"] = static_cast<double>(best.visit_count());
   stats["candidates"] = static_cast<double>(best.data().candidates().size());
   r.stats = std::move(stats);
-  r.message = std::move(message);
-  r.wall_time_s = clock.elapsed_s();
-  return r;
-}
-
-Result no_schedule(const std::string& backend, Status status, std::string message, const Deadline& clock) {
-  Result r;
-  r.status = status;
-  r.backend = backend;
   r.message = std::move(message);
   r.wall_time_s = clock.elapsed_s();
   return r;

@@ -100,15 +100,16 @@ class IlsSolver final : public Solver {
     InsertOptions ins;
     ins.skip_misfits = true;  // a visit that fits nowhere is not tried again in the same step (insertion.hpp)
     try {
-      validate_params(name(), options(), opt.params);
-      max_no_improve = param_int(options(), opt.params, "max_no_improve");
-      divisor = param_int(options(), opt.params, "remove_divisor");
-      random_start = param_bool(options(), opt.params, "random_start");
-      r_below_tour_size = param_bool(options(), opt.params, "r_below_tour_size");
-      restart_best = param_int(options(), opt.params, "restart_best");
-      ins.shift_at_least_duration = param_bool(options(), opt.params, "duration_floor");
-      random_ties = param_bool(options(), opt.params, "random_ties");
-      chain_length = param_int(options(), opt.params, "chain_length");
+      const auto specs = options();
+      validate_params(name(), specs, opt.params);
+      max_no_improve = param_int(specs, opt.params, "max_no_improve");
+      divisor = param_int(specs, opt.params, "remove_divisor");
+      random_start = param_bool(specs, opt.params, "random_start");
+      r_below_tour_size = param_bool(specs, opt.params, "r_below_tour_size");
+      restart_best = param_int(specs, opt.params, "restart_best");
+      ins.shift_at_least_duration = param_bool(specs, opt.params, "duration_floor");
+      random_ties = param_bool(specs, opt.params, "random_ties");
+      chain_length = param_int(specs, opt.params, "chain_length");
     } catch (const InputError& e) {
       return no_schedule(name(), Status::error, e.what(), clock);
     }
@@ -136,16 +137,8 @@ class IlsSolver final : public Solver {
     Status status = Status::feasible;
     const double bound = reward_bound(data);
     while (no_improve < max_no_improve) {
-      if (inc.value() >= bound - kEps) {
-        status = Status::optimal;  // every usable visit (best of each mutex group) is in
-        break;
-      }
-      if (clock.expired()) {
-        status = Status::time_limit;
-        break;
-      }
-      if (opt.node_limit >= 0 && iterations >= opt.node_limit) {
-        status = Status::node_limit;
+      if (const auto stop = stop_reason(inc, bound, clock, iterations, opt)) {
+        status = *stop;
         break;
       }
       ++iterations;

@@ -132,16 +132,8 @@ class SailsSolver final : public Solver {
     Status status = Status::feasible;
     const double bound = reward_bound(data);
     while (no_improve < prm.max_no_improve) {
-      if (inc.value() >= bound - kEps) {
-        status = Status::optimal;  // every usable visit (best of each mutex group) is in
-        break;
-      }
-      if (clock.expired()) {
-        status = Status::time_limit;
-        break;
-      }
-      if (opt.node_limit >= 0 && iterations >= opt.node_limit) {
-        status = Status::node_limit;
+      if (const auto stop = stop_reason(inc, bound, clock, iterations, opt)) {
+        status = *stop;
         break;
       }
       ++iterations;

@@ -112,9 +112,7 @@ class Pipeline final : public Solver {
             if (s.name == k) gap_opt.params[k] = v;
       }
     } catch (const InputError& e) {
-      res.status = Status::error;
-      res.message = e.what();
-      return res;
+      return no_schedule(name_, Status::error, e.what(), deadline);
     }
     if (!p.has_required())
       res = solve_single_gap(p, gap_opt, deadline);

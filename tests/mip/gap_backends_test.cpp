@@ -4,7 +4,9 @@
 // incumbent and a valid bound.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <random>
 
 #include "exsched/problem/check.hpp"
@@ -157,6 +159,61 @@ TEST(GapBackends, MipCbcGlpkAgreeOnOptwLikeInstancesUpTo20Visits) {
   }
 }
 
+// An oracle independent of the model: every visiting order by depth-first
+// search (earliest starts, windows, mutex groups, the end by t_end). The best
+// reward, or -1 when not even the empty schedule exists.
+double brute_force_optimum(const Problem& p) {
+  const Robot& r = p.robots[0];
+  const std::size_t n = p.visits.size();
+  std::vector<char> used(n, 0);
+  std::vector<int> groups;
+  double best = -1.0;
+  std::function<void(SiteId, double, double)> dfs = [&](SiteId at, double t, double reward) {
+    if (t + p.t(at, r.end) <= r.t_end + 1e-9) best = std::max(best, reward);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Visit& v = p.visits[i];
+      if (used[i] || (v.mutex >= 0 && std::find(groups.begin(), groups.end(), v.mutex) != groups.end())) continue;
+      const double start = std::max(v.window_open, t + p.t(at, v.from));
+      if (start > v.window_close + 1e-9 || start + v.duration > r.t_end + 1e-9) continue;
+      used[i] = 1;
+      groups.push_back(v.mutex);
+      dfs(v.to, start + v.duration, reward + v.reward.at(start));
+      groups.pop_back();
+      used[i] = 0;
+    }
+  };
+  dfs(r.start, r.t_begin, 0.0);
+  return best;
+}
+
+// A traversal shorter than the travel between its ends is a shortcut; the
+// model's windows must allow every path through such visits (a bound from
+// direct travel alone cut off feasible schedules, and cbc and glpk, on the
+// same model, agreed with it). Checked against the oracle, on gaps where
+// shortcuts are common (traversals to random sites take 1-10 minutes).
+TEST(GapBackends, OptimumEqualsBruteForceWithShortcutTraversals) {
+  int with_shortcut = 0;
+  for (int k = 0; k < 120; ++k) {
+    GapShape g = shape_of(k);
+    g.visits = 3 + k % 5;  // 3 .. 7 visits (mutex partners included)
+    g.traversals = true;
+    const Problem p = random_gap(50'000 + static_cast<std::uint64_t>(k), g);
+    SCOPED_TRACE(p.name);
+    bool shortcut = false;
+    for (const Visit& v : p.visits) shortcut = shortcut || v.duration < p.t(v.from, v.to) - 1e-9;
+    with_shortcut += shortcut;
+    const double oracle = brute_force_optimum(p);
+    ASSERT_GE(oracle, 0.0);  // validate() keeps the direct trip feasible
+    for (const char* b : kExact) {
+      const Result r = run(b, p);
+      ASSERT_EQ(r.status, Status::optimal) << b << ": " << r.message;
+      expect_valid(p, r);
+      EXPECT_NEAR(r.objective.at(0), oracle, 1e-6) << b;
+    }
+  }
+  EXPECT_GE(with_shortcut, 40);
+}
+
 // validate() rejects such a gap, so a pipeline never makes one; the backends
 // still answer it with a proof rather than a crash or a bogus schedule.
 TEST(GapBackends, GapTooShortToReachTheEndIsInfeasible) {
@@ -167,12 +224,20 @@ TEST(GapBackends, GapTooShortToReachTheEndIsInfeasible) {
     // Start and end far apart, interval shorter than the trip.
     p.robots[0].t_end = p.robots[0].t_begin + 0.5 * p.t(p.robots[0].start, p.robots[0].end);
     if (p.t(p.robots[0].start, p.robots[0].end) <= 0.0) continue;
+    // A shortcut traversal can still make it (see the test above): then the
+    // backends must find the oracle's optimum instead.
+    const double oracle = brute_force_optimum(p);
     for (const char* b : kExact) {
       const Result r = run(b, p);
+      if (oracle >= 0.0) {
+        ASSERT_EQ(r.status, Status::optimal) << b << " on " << p.name << ": " << r.message;
+        EXPECT_NEAR(r.objective.at(0), oracle, 1e-6) << b;
+        continue;
+      }
       EXPECT_EQ(r.status, Status::infeasible) << b << " on " << p.name << ": " << r.message;
       EXPECT_FALSE(has_schedule(r));
     }
-    ++tested;
+    tested += oracle < 0.0;
   }
   EXPECT_GE(tested, 10);
 }

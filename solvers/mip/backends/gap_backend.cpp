@@ -81,6 +81,11 @@ class MipGapSolver final : public Solver {
       o.push_back({"strong-branching", T::integer, "0", "unreliable candidates tried per node (reliability branching; 0: most fractional)", 0, 1000});
       o.push_back(OptionSpec::one_of("factor", "auto", "basis LU: auto, dense (Eigen) or sparse (KLU)",
                                      {"auto", "dense", "sparse"}));
+      o.push_back(OptionSpec::one_of("pricing", "dse",
+                                     "dual simplex pricing: dse (dual steepest edge) or devex (approximate "
+                                     "weights: one FTRAN less per iteration, usually more iterations)",
+                                     {"dse", "devex"}));
+      o.push_back({"lp-perturb", T::boolean, "true", "random cost perturbation in every LP solve (against dual degeneracy)"});
     }
     return o;
   }
@@ -130,17 +135,13 @@ Result MipGapSolver::solve(const Problem& p, const SolveOptions& opt) {
       const std::string f = param_text(specs, opt.params, "factor");
       if (f == "dense") bnb.lp.factor = mip::FactorKind::dense;
       else if (f == "sparse") bnb.lp.factor = mip::FactorKind::sparse;
+      bnb.lp.devex_pricing = param_text(specs, opt.params, "pricing") == "devex";
+      bnb.lp.perturb = param_bool(specs, opt.params, "lp-perturb");
     }
   } catch (const InputError& e) {
-    res.status = Status::error;
-    res.message = e.what();
-    return res;
+    return no_schedule(name(), Status::error, e.what(), clock);
   }
-  if (const Support s = supports(p); !s.ok) {
-    res.status = Status::unsupported;
-    res.message = s.reason;
-    return res;
-  }
+  if (const Support s = supports(p); !s.ok) return no_schedule(name(), Status::unsupported, s.reason, clock);
   const int obj_index = reward_objective(p);
   const mip::GapModel model(p, formulation);
   res.stats["visits_kept"] = model.num_visits_kept();
@@ -152,10 +153,10 @@ Result MipGapSolver::solve(const Problem& p, const SolveOptions& opt) {
                                                                                      : 2.0;
   res.stats["build_time_s"] = clock.elapsed_s();
   if (model.infeasible()) {
-    res.status = Status::infeasible;
-    res.message = "the robot cannot even travel from its start to its end site within its interval";
-    res.wall_time_s = clock.elapsed_s();
-    return res;
+    Result r = no_schedule(name(), Status::infeasible,
+                           "the robot cannot even travel from its start to its end site within its interval", clock);
+    r.stats = std::move(res.stats);
+    return r;
   }
 
   // Primal start: the caller's incumbent and/or a fast gap backend.

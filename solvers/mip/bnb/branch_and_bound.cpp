@@ -310,12 +310,11 @@ bool Search::cut_loop(int rounds, double& obj, bool root) {
     if (seps_.empty() || (frac && round >= rounds)) return true;
     cuts_.clear();
     for (CutSeparator* s : seps_) s->separate(x, cuts_);
-    int added = 0;
-    for (const Cut& c : cuts_) {
-      if (c.violation(x) <= 1e-6) continue;
-      lp_.add_row(c.lb, c.ub, c.entries);
-      ++added;
-    }
+    std::vector<LpSolver::Row> rows;
+    for (const Cut& c : cuts_)
+      if (c.violation(x) > 1e-6) rows.push_back({c.lb, c.ub, c.entries});
+    lp_.add_rows(rows);
+    const int added = static_cast<int>(rows.size());
     if (added == 0) return true;
     stats_->cuts += added;
     const double before = obj;

@@ -242,19 +242,28 @@ void LpSolver::set_row_bounds(int i, double lb, double ub) {
 }
 
 int LpSolver::add_row(double lb, double ub, std::span<const Entry> entries) {
+  const Row r{lb, ub, entries};
+  return add_rows(std::span<const Row>(&r, 1));
+}
+
+int LpSolver::add_rows(std::span<const Row> rows) {
   auto& s = impl_->s;
-  const int i = s.model.add_row(lb, ub, entries);
+  const int first = s.model.num_rows();
+  if (rows.empty()) return first;
+  for (const Row& r : rows) s.model.add_row(r.lb, r.ub, r.entries);
   std::vector<VarStatus> st = s.status;
   std::vector<double> x = s.x;
   std::vector<int> head = s.head;
   std::vector<double> dse = s.dse;
   s.rebuild_after_rows_changed();
   // Columns keep their indices; slacks are appended after them, so the old
-  // slack n+k stays n+k. The new slack is basic in the new last position.
-  st.push_back(VarStatus::basic);
-  x.push_back(0.0);
-  head.push_back(s.n + i);
-  dse.push_back(1.0);
+  // slack n+k stays n+k. The new slacks are basic in the new last positions.
+  for (int i = first; i < s.m; ++i) {
+    st.push_back(VarStatus::basic);
+    x.push_back(0.0);
+    head.push_back(s.n + i);
+    dse.push_back(1.0);
+  }
   s.status = std::move(st);
   s.x = std::move(x);
   s.head = std::move(head);
@@ -263,7 +272,7 @@ int LpSolver::add_row(double lb, double ub, std::span<const Entry> entries) {
   for (int r = 0; r < s.m; ++r) s.pos[static_cast<std::size_t>(s.head[static_cast<std::size_t>(r)])] = r;
   s.d.assign(static_cast<std::size_t>(s.total()), 0.0);
   s.need_refactor = true;
-  return i;
+  return first;
 }
 
 void LpSolver::remove_rows(std::vector<int> rows) {

@@ -58,18 +58,72 @@ GapModel::GapModel(const Problem& p, GapFormulation f) : p_(&p), formulation_(f)
   mip_.name = p.name.empty() ? "gap" : p.name;
   mip_.objective_scale = -1.0;  // maximise reward = minimise its negation
   node_of_visit_.assign(p.visits.size(), -1);
-  if (r.t_begin + p.t(r.start, r.end) > r.t_end + kTimeEps) infeasible_ = true;
 
-  // Visits that fit the interval on their own, with their effective window.
+  // Visits that fit the interval, with their effective window [e, l]. e is
+  // a lower bound on any start of the visit, l an upper bound: the earliest
+  // arrival and the latest departure over every path of visits, by label
+  // setting over the visits (O(n^2)). When travel obeys the triangle
+  // inequality through visits this is the direct travel from the start (to
+  // the end); a traversal shorter than the travel between its ends is a
+  // shortcut, and bounds from direct travel alone would cut off feasible
+  // schedules (and could call a feasible gap infeasible).
+  // A visit without reward is only worth modelling as such a shortcut.
+  auto shortcut = [&](const Visit& v) { return v.duration < p.t(v.from, v.to) - kTimeEps; };
+  std::vector<std::size_t> cand;
   for (std::size_t i = 0; i < p.visits.size(); ++i) {
     const Visit& v = p.visits[i];
-    const double e = std::max(v.window_open, r.t_begin + p.t(r.start, v.from));
-    const double l = std::min(v.window_close, r.t_end - v.duration - p.t(v.to, r.end));
-    if (e > l + kTimeEps) continue;
-    const double reward = v.reward.is_constant() ? v.reward.at(e) : v.reward.max_on(e, std::max(e, l));
-    if (reward <= 0.0) continue;
+    if (!v.reward.is_constant() || v.reward.at(0.0) > 0.0 || shortcut(v)) cand.push_back(i);
+  }
+  const std::size_t c = cand.size();
+  auto sep = [&](std::size_t a, std::size_t b) {  // visit a then visit b (indices into cand)
+    return p.visits[cand[a]].duration + p.t(p.visits[cand[a]].to, p.visits[cand[b]].from);
+  };
+  std::vector<double> e(c), l(c);
+  {
+    std::vector<char> done(c, 0);
+    for (std::size_t a = 0; a < c; ++a)
+      e[a] = std::max(p.visits[cand[a]].window_open, r.t_begin + p.t(r.start, p.visits[cand[a]].from));
+    for (std::size_t round = 0; round < c; ++round) {
+      std::size_t best = c;
+      for (std::size_t a = 0; a < c; ++a)
+        if (!done[a] && (best == c || e[a] < e[best])) best = a;
+      done[best] = 1;
+      if (e[best] > p.visits[cand[best]].window_close + kTimeEps) continue;  // cannot start: no shortcut through it
+      for (std::size_t b = 0; b < c; ++b)
+        if (!done[b] && b != best)
+          e[b] = std::min(e[b], std::max(p.visits[cand[b]].window_open, e[best] + sep(best, b)));
+    }
+  }
+  {
+    std::vector<char> done(c, 0);
+    for (std::size_t a = 0; a < c; ++a) {
+      const Visit& v = p.visits[cand[a]];
+      l[a] = std::min(v.window_close, r.t_end - v.duration - p.t(v.to, r.end));
+    }
+    for (std::size_t round = 0; round < c; ++round) {
+      std::size_t best = c;
+      for (std::size_t a = 0; a < c; ++a)
+        if (!done[a] && (best == c || l[a] > l[best])) best = a;
+      done[best] = 1;
+      if (e[best] > l[best] + kTimeEps) continue;  // not on any feasible path
+      for (std::size_t a = 0; a < c; ++a)
+        if (!done[a] && a != best) l[a] = std::max(l[a], std::min(p.visits[cand[a]].window_close, l[best] - sep(a, best)));
+    }
+  }
+  // The end is reachable directly or through some visit.
+  double arrive_end = r.t_begin + p.t(r.start, r.end);
+  for (std::size_t a = 0; a < c; ++a)
+    if (e[a] <= l[a] + kTimeEps)
+      arrive_end = std::min(arrive_end, e[a] + p.visits[cand[a]].duration + p.t(p.visits[cand[a]].to, r.end));
+  if (arrive_end > r.t_end + kTimeEps) infeasible_ = true;
+  for (std::size_t a = 0; a < c; ++a) {
+    const std::size_t i = cand[a];
+    const Visit& v = p.visits[i];
+    if (e[a] > l[a] + kTimeEps) continue;
+    const double reward = v.reward.is_constant() ? v.reward.at(e[a]) : v.reward.max_on(e[a], std::max(e[a], l[a]));
+    if (reward <= 0.0 && !shortcut(v)) continue;
     node_of_visit_[i] = static_cast<int>(nodes_.size());
-    nodes_.push_back({visit_id(i), reward, e, std::max(e, l), -1, -1, {}});
+    nodes_.push_back({visit_id(i), reward, e[a], std::max(e[a], l[a]), -1, -1, {}});
   }
   const int k = static_cast<int>(nodes_.size());
   // Whether some window is narrower than the interval allows.
@@ -146,10 +200,26 @@ GapModel::GapModel(const Problem& p, GapFormulation f) : p_(&p), formulation_(f)
     mip_.lp.add_row(0.0, 0.0, row, col_name("out", i));
   }
   if (f == GapFormulation::time_flow) add_time_flow_rows();
-  // Time along the arcs between visits, with the tightest big-M; the arcs
-  // from the start and to the end are covered by the bounds e_i and l_i.
+  // Time along the arcs between visits, with the tightest big-M. The arcs
+  // from the start and to the end are covered by the bounds e_i and l_i when
+  // those come from direct travel; a shortcut visit (a traversal shorter than
+  // the travel between its ends) makes e_i earlier or l_i later than the
+  // direct arc allows, and then the arc gets its own lifted bound:
+  //   t_i >= e_i + (t0 + s_si - e_i) x_si,   t_i <= l_i - (l_i + s_ie - t1) x_ie.
   for (const Arc& a : arcs_) {
-    if (f != GapFormulation::big_m || a.from < 0 || a.to < 0) continue;
+    if (f != GapFormulation::big_m || (a.from < 0 && a.to < 0)) continue;
+    if (a.from < 0 || a.to < 0) {
+      const int i = a.from < 0 ? a.to : a.from;
+      const Node& nd = nodes_[static_cast<std::size_t>(i)];
+      if (a.from < 0) {
+        const double lift = r.t_begin + separation(kStart, i) - nd.e;
+        if (lift > kTimeEps) mip_.lp.add_row(nd.e, kInf, {{nd.t_col, 1.0}, {a.col, -lift}}, col_name("from_start", i));
+      } else {
+        const double lift = nd.l + separation(i, kEnd) - r.t_end;
+        if (lift > kTimeEps) mip_.lp.add_row(-kInf, nd.l, {{nd.t_col, 1.0}, {a.col, lift}}, col_name("to_end", i));
+      }
+      continue;
+    }
     const Node& u = nodes_[static_cast<std::size_t>(a.from)];
     const Node& v = nodes_[static_cast<std::size_t>(a.to)];
     const double s = separation(a.from, a.to);
@@ -244,8 +314,11 @@ void GapModel::add_time_flow_rows() {
   for (const Arc& a : arcs_) {
     if (a.w_col < 0) continue;
     const Node& u = nodes_[static_cast<std::size_t>(a.from)];
+    // Leaving for the end: also in time to get there (l_i may allow a later
+    // start only through a shortcut visit).
+    const double hi = a.to == kEnd ? std::min(u.l, r.t_end - separation(a.from, kEnd)) : u.l;
     mip_.lp.add_row(0.0, kInf, {{a.w_col, 1.0}, {a.col, -u.e}}, col_name("wlo", a.from, a.to));
-    mip_.lp.add_row(-kInf, 0.0, {{a.w_col, 1.0}, {a.col, -u.l}}, col_name("wup", a.from, a.to));
+    mip_.lp.add_row(-kInf, 0.0, {{a.w_col, 1.0}, {a.col, -hi}}, col_name("wup", a.from, a.to));
   }
   // Arrival at j (from the start or from a visit) is no later than j's start.
   for (int j = 0; j < static_cast<int>(nodes_.size()); ++j) {

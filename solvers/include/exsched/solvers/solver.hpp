@@ -73,6 +73,11 @@ struct Result {
 /// (optimal, feasible, or a limit status with an incumbent).
 bool has_schedule(const Result& r);
 
+/// The Result of a solve that ends without a schedule (a bad option:
+/// `error`; `unsupported`; `infeasible`): status, backend, message and the
+/// wall time since `clock` started. Every backend returns these this way.
+Result no_schedule(const std::string& backend, Status status, std::string message, const Deadline& clock);
+
 struct Support {
   bool ok = true;
   std::string reason;  // when !ok

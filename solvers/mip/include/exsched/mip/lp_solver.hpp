@@ -88,6 +88,14 @@ class LpSolver {
   void set_row_bounds(int i, double lb, double ub);
   /// Appends rows; their slacks enter the basis, so a dual feasible basis stays so.
   int add_row(double lb, double ub, std::span<const Entry> entries);
+  /// One row for add_rows().
+  struct Row {
+    double lb, ub;
+    std::span<const Entry> entries;
+  };
+  /// add_row() for several rows at once, with one update of the solver's copy
+  /// of the matrix for all of them. Returns the index of the first.
+  int add_rows(std::span<const Row> rows);
   /// Removes rows (indices in any order); their slacks leave the basis, basic
   /// columns displaced by that are made nonbasic at a bound.
   void remove_rows(std::vector<int> rows);

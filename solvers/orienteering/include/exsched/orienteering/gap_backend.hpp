@@ -2,6 +2,7 @@
 // What the orienteering backends share around their search: which problems
 // they take, the warm start, the anytime incumbent, and the Result.
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -46,14 +47,18 @@ class Incumbent {
   std::vector<std::pair<double, double>> trajectory_;
 };
 
+/// The checks at the top of every iteration of an anytime search, in this
+/// order: the incumbent reached `bound` (reward_bound: optimal), the clock
+/// ran out (time_limit), `iterations` reached SolveOptions::node_limit
+/// (node_limit); nullopt: go on.
+std::optional<Status> stop_reason(const Incumbent& inc, double bound, const Deadline& clock, long long iterations,
+                                  const SolveOptions& opt);
+
 /// A Result for `inc.best()`: schedule (timing.hpp), objective vector aligned
 /// with Problem::objectives, trajectory, the counters in `stats` plus
 /// time_to_best_s, visits and candidates, and the wall time. With status
 /// optimal, `bound` is the reward bound the incumbent reached.
 Result make_result(const std::string& backend, const Problem& p, const Incumbent& inc, Status status,
                    std::map<std::string, double> stats, const Deadline& clock, std::string message);
-
-/// A Result without a schedule (unsupported, infeasible, error).
-Result no_schedule(const std::string& backend, Status status, std::string message, const Deadline& clock);
 
 }  // namespace exsched::orienteering
