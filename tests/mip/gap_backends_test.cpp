@@ -50,24 +50,36 @@ GapShape shape_of(int k) {
   return g;
 }
 
+// mip, cbc and glpk on `p`: each optimal and checker-valid (with a bound
+// equal to its value when `check_bound`), all three equal to 1e-6
+// (relative). Returns mip's optimum.
+double expect_agree(const Problem& p, bool check_bound = false) {
+  double value[3] = {0, 0, 0};
+  for (int b = 0; b < 3; ++b) {
+    const Result r = run(kExact[b], p);
+    EXPECT_EQ(r.status, Status::optimal) << kExact[b] << ": " << r.message;
+    if (r.status != Status::optimal) return -1.0;
+    expect_valid(p, r);
+    value[b] = r.objective.at(0);
+    if (check_bound) {
+      EXPECT_TRUE(r.bound.has_value()) << kExact[b];
+      if (r.bound) {
+        EXPECT_NEAR(*r.bound, value[b], 1e-6 * std::max(1.0, value[b])) << kExact[b];
+      }
+    }
+  }
+  EXPECT_NEAR(value[0], value[1], 1e-6 * std::max(1.0, value[1]));
+  EXPECT_NEAR(value[0], value[2], 1e-6 * std::max(1.0, value[2]));
+  return value[0];
+}
+
 // 240 gaps with mutexes, windows, traversals: the three agree to 1e-6.
 TEST(GapBackends, MipCbcGlpkAgreeOn240SeededGaps) {
   int nontrivial = 0;
   for (int k = 0; k < 240; ++k) {
     const Problem p = random_gap(10'000 + static_cast<std::uint64_t>(k), shape_of(k));
     SCOPED_TRACE(p.name);
-    double value[3];
-    for (int b = 0; b < 3; ++b) {
-      const Result r = run(kExact[b], p);
-      ASSERT_EQ(r.status, Status::optimal) << kExact[b] << ": " << r.message;
-      expect_valid(p, r);
-      value[b] = r.objective.at(0);
-      ASSERT_TRUE(r.bound.has_value());
-      EXPECT_NEAR(*r.bound, value[b], 1e-6 * std::max(1.0, value[b]));
-    }
-    EXPECT_NEAR(value[0], value[1], 1e-6 * std::max(1.0, value[1]));
-    EXPECT_NEAR(value[0], value[2], 1e-6 * std::max(1.0, value[2]));
-    if (value[0] > 0) ++nontrivial;
+    if (expect_agree(p, true) > 0) ++nontrivial;
   }
   EXPECT_GE(nontrivial, 200);  // most gaps have something worth doing
 }
@@ -84,16 +96,7 @@ TEST(GapBackends, MipCbcGlpkAgreeWhenRewardsShareAFactor) {
     Problem p = random_gap(70'000 + static_cast<std::uint64_t>(k), g);
     for (Visit& v : p.visits) v.reward = Reward::constant(10.0 * v.reward.at(0.0));
     SCOPED_TRACE(p.name);
-    double value[3];
-    for (int b = 0; b < 3; ++b) {
-      const Result r = run(kExact[b], p);
-      ASSERT_EQ(r.status, Status::optimal) << kExact[b] << ": " << r.message;
-      expect_valid(p, r);
-      value[b] = r.objective.at(0);
-    }
-    EXPECT_NEAR(value[0], value[1], 1e-6 * std::max(1.0, value[1]));
-    EXPECT_NEAR(value[0], value[2], 1e-6 * std::max(1.0, value[2]));
-    EXPECT_NEAR(std::fmod(value[0], 10.0), 0.0, 1e-9);
+    EXPECT_NEAR(std::fmod(expect_agree(p), 10.0), 0.0, 1e-9);
   }
 }
 
@@ -147,15 +150,7 @@ TEST(GapBackends, MipCbcGlpkAgreeOnOptwLikeInstancesUpTo20Visits) {
     g.budget = 70.0 + 2.0 * (k % 10);
     const Problem p = random_gap(20'000 + static_cast<std::uint64_t>(k), g);
     SCOPED_TRACE(p.name);
-    double value[3];
-    for (int b = 0; b < 3; ++b) {
-      const Result r = run(kExact[b], p);
-      ASSERT_EQ(r.status, Status::optimal) << kExact[b] << ": " << r.message;
-      expect_valid(p, r);
-      value[b] = r.objective.at(0);
-    }
-    EXPECT_NEAR(value[0], value[1], 1e-6 * std::max(1.0, value[1]));
-    EXPECT_NEAR(value[0], value[2], 1e-6 * std::max(1.0, value[2]));
+    expect_agree(p);
   }
 }
 
@@ -341,15 +336,7 @@ TEST(GapBackends, MipCbcGlpkAgreeWithTimeDependentRewards) {
       v.reward = Reward::piecewise(pts);
     }
     SCOPED_TRACE(p.name);
-    double value[3];
-    for (int b = 0; b < 3; ++b) {
-      const Result r = run(kExact[b], p);
-      ASSERT_EQ(r.status, Status::optimal) << kExact[b] << ": " << r.message;
-      expect_valid(p, r);
-      value[b] = r.objective.at(0);
-    }
-    EXPECT_NEAR(value[0], value[1], 1e-6 * std::max(1.0, value[1]));
-    EXPECT_NEAR(value[0], value[2], 1e-6 * std::max(1.0, value[2]));
+    expect_agree(p);
   }
 }
 
