@@ -24,6 +24,19 @@ bool alone_fits(const GapData& d, const Segment& seg) {
   return false;
 }
 
+// Keeps position (r, pos) in `best` when its ratio is higher, or (with the
+// duration floor) equal at a smaller Shift.
+void keep_better(Insertion& best, std::size_t r, std::size_t pos, double gain, Time shift, double ratio, bool floor) {
+  const bool tie_wins = floor && ratio == best.ratio && shift < best.shift;
+  if (best.found && !(ratio > best.ratio) && !tie_wins) return;
+  best.found = true;
+  best.tour = r;
+  best.pos = pos;
+  best.gain = gain;
+  best.shift = shift;
+  best.ratio = ratio;
+}
+
 // The best place for chain `c` (as best_insertion for one visit).
 Insertion best_chain_insertion(const Solution& s, const Chains& ch, std::size_t c, bool floor) {
   const GapData& d = s.data();
@@ -47,16 +60,8 @@ Insertion best_chain_insertion(const Solution& s, const Chains& ch, std::size_t 
         gain = e.reward_delta;
       }
       if (!(gain > kEps)) continue;
-      double ratio = insertion_ratio(gain, floor ? std::max(shift, ch.duration(c)) : shift);
-      const bool tie_wins = floor && ratio == best.ratio && shift < best.shift;
-      if (!best.found || ratio > best.ratio || tie_wins) {
-        best.found = true;
-        best.tour = r;
-        best.pos = pos;
-        best.gain = gain;
-        best.shift = shift;
-        best.ratio = ratio;
-      }
+      keep_better(best, r, pos, gain, shift, insertion_ratio(gain, floor ? std::max(shift, ch.duration(c)) : shift),
+                  floor);
     }
   }
   return best;
@@ -155,16 +160,9 @@ Insertion best_insertion(const Solution& s, Node v, bool shift_at_least_duration
       if (!t.insertion_fits(pos, v, start, shift)) continue;
       const double gain = exact ? t.evaluate_insert(pos, v).reward_delta : d.reward(v, start);
       if (!(gain > kEps)) continue;
-      const double ratio = insertion_ratio(gain, shift_at_least_duration ? std::max(shift, d.duration(v)) : shift);
-      const bool tie_wins = shift_at_least_duration && ratio == best.ratio && shift < best.shift;
-      if (!best.found || ratio > best.ratio || tie_wins) {
-        best.found = true;
-        best.tour = r;
-        best.pos = pos;
-        best.gain = gain;
-        best.shift = shift;
-        best.ratio = ratio;
-      }
+      keep_better(best, r, pos, gain, shift,
+                  insertion_ratio(gain, shift_at_least_duration ? std::max(shift, d.duration(v)) : shift),
+                  shift_at_least_duration);
     }
   }
   return best;
@@ -200,18 +198,10 @@ std::size_t insert_greedy(Solution& s, const Deadline& deadline, const InsertOpt
     Insertion best;
     double best_score = 0.0;
     std::size_t ties = 0;  // equal ratios seen besides `best` (random tie-breaking)
-    std::size_t kept = 0, i = 0;
-    for (; i < candidates.size(); ++i) {
-      const Node v = candidates[i];
-      if (bounded && best.found && insertion_ratio(d.best_reward(v), d.duration(v)) < best_score) break;
-      if (!s.can_add(v) || (opt.tabu && (*opt.tabu)[static_cast<std::size_t>(v)])) {
-        if (!opt.skip_misfits) candidates[kept++] = v;
-        continue;
-      }
-      if (out_of_time()) return inserted;
-      const Insertion c = best_insertion(s, v, opt.shift_at_least_duration);
-      if (!opt.skip_misfits || c.found) candidates[kept++] = v;
-      if (!c.found) continue;
+    // One candidate (a visit or a chain) against the best of this pass: its
+    // ratio, with the noise if any; an equal score under the duration floor
+    // wins at random (or by the smaller Shift without an rng).
+    const auto compete = [&](const Insertion& c) {
       double score = c.ratio;
       if (opt.noise > 0.0 && opt.rng) score *= 1.0 - opt.noise * unit(*opt.rng);
       bool wins = !best.found || score > best_score;
@@ -229,6 +219,19 @@ std::size_t insert_greedy(Solution& s, const Deadline& deadline, const InsertOpt
         best = c;
         best_score = score;
       }
+    };
+    std::size_t kept = 0, i = 0;
+    for (; i < candidates.size(); ++i) {
+      const Node v = candidates[i];
+      if (bounded && best.found && insertion_ratio(d.best_reward(v), d.duration(v)) < best_score) break;
+      if (!s.can_add(v) || (opt.tabu && (*opt.tabu)[static_cast<std::size_t>(v)])) {
+        if (!opt.skip_misfits) candidates[kept++] = v;
+        continue;
+      }
+      if (out_of_time()) return inserted;
+      const Insertion c = best_insertion(s, v, opt.shift_at_least_duration);
+      if (!opt.skip_misfits || c.found) candidates[kept++] = v;
+      if (c.found) compete(c);
     }
     for (; i < candidates.size(); ++i) candidates[kept++] = candidates[i];
     candidates.resize(kept);
@@ -252,24 +255,7 @@ std::size_t insert_greedy(Solution& s, const Deadline& deadline, const InsertOpt
         if (out_of_time()) return inserted;
         const Insertion ci = best_chain_insertion(s, *chains, c, opt.shift_at_least_duration);
         if (!opt.skip_misfits || ci.found) live[live_kept++] = c;
-        if (!ci.found) continue;
-        double score = ci.ratio;
-        if (opt.noise > 0.0 && opt.rng) score *= 1.0 - opt.noise * unit(*opt.rng);
-        bool wins = !best.found || score > best_score;
-        if (wins) {
-          ties = 0;
-        } else if (opt.shift_at_least_duration && score == best_score) {
-          if (opt.rng) {
-            ++ties;
-            wins = std::uniform_int_distribution<std::size_t>(0, ties)(*opt.rng) == 0;
-          } else {
-            wins = ci.shift < best.shift;
-          }
-        }
-        if (wins) {
-          best = ci;
-          best_score = score;
-        }
+        if (ci.found) compete(ci);
       }
       for (; j < live.size(); ++j) live[live_kept++] = live[j];
       live.resize(live_kept);
