@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "exsched/orienteering/timing.hpp"
+#include "exsched/solvers/log.hpp"
 
 namespace exsched::orienteering {
 
@@ -76,6 +77,16 @@ bool Incumbent::offer(const Solution& s, double v) {
   time_to_best_s_ = clock_->elapsed_s();
   trajectory_.emplace_back(time_to_best_s_, v);
   return true;
+}
+
+std::optional<Result> prepare_start(Solution& current, const SolveOptions& opt, const std::string& backend,
+                                    const Deadline& clock) {
+  if (!current.feasible())
+    return no_schedule(backend, Status::infeasible,
+                       "the robot cannot reach its end site within its interval of operation", clock);
+  if (opt.incumbent && !load_incumbent(current, *opt.incumbent))
+    log(opt.log_level, LogLevel::warning, backend + ": the given incumbent is not a valid start; ignored");
+  return std::nullopt;
 }
 
 std::optional<Status> stop_reason(const Incumbent& inc, double bound, const Deadline& clock, long long iterations,

@@ -120,11 +120,7 @@ class IlsSolver final : public Solver {
     const std::vector<Node> order = bounded_order(data);  // the same for every insertion step
     ins.order = &order;
     Solution current(data);
-    if (!current.feasible())
-      return no_schedule(name(), Status::infeasible,
-                         "the robot cannot reach its end site within its interval of operation", clock);
-    if (opt.incumbent && !load_incumbent(current, *opt.incumbent))
-      log(opt.log_level, LogLevel::warning, "ils: the given incumbent is not a valid start; ignored");
+    if (auto failed = prepare_start(current, opt, name(), clock)) return std::move(*failed);
 
     Incumbent inc(current, value(current), clock);
     std::mt19937_64 rng(opt.seed);

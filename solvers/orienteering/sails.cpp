@@ -102,11 +102,7 @@ class SailsSolver final : public Solver {
 
     const GapData data(p);
     Solution current(data);
-    if (!current.feasible())
-      return no_schedule(name(), Status::infeasible,
-                         "the robot cannot reach its end site within its interval of operation", clock);
-    if (opt.incumbent && !load_incumbent(current, *opt.incumbent))
-      log(opt.log_level, LogLevel::warning, "sails: the given incumbent is not a valid start; ignored");
+    if (auto failed = prepare_start(current, opt, name(), clock)) return std::move(*failed);
 
     std::mt19937_64 rng(opt.seed);
     LocalSearchOptions ls;

@@ -22,6 +22,13 @@ Support gap_support(const Problem& p);
 /// `s` as it was otherwise.
 bool load_incumbent(Solution& s, const Schedule& schedule);
 
+/// The start of every search: `current` (the empty tours) must be feasible,
+/// i.e. each robot can reach its end site in time — else the infeasible
+/// Result to return; then the caller's SolveOptions::incumbent is loaded into
+/// it when it is a valid start (a warning names `backend` when it is not).
+std::optional<Result> prepare_start(Solution& current, const SolveOptions& opt, const std::string& backend,
+                                    const Deadline& clock);
+
 /// An upper bound on the reward: every usable visit at its best reward, but
 /// only the best visit of each mutex group. A search that reaches it has
 /// proved its solution optimal (small gaps often have room for all visits).
