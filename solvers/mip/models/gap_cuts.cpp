@@ -2,10 +2,12 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <functional>
 #include <numeric>
 #include <set>
 
 #include "exsched/mip/gap_model.hpp"
+#include "models/label_setting.hpp"
 
 namespace exsched::mip {
 
@@ -120,22 +122,14 @@ std::vector<double> earliest_after(const GapModel& g, int from) {
   const auto& nodes = g.nodes();
   const int k = static_cast<int>(nodes.size());
   std::vector<double> best(static_cast<std::size_t>(k), kInf);
-  std::vector<char> done(static_cast<std::size_t>(k), 0);
   best[static_cast<std::size_t>(from)] = nodes[static_cast<std::size_t>(from)].e;
-  for (;;) {
-    int u = -1;
-    for (int i = 0; i < k; ++i)
-      if (!done[static_cast<std::size_t>(i)] && best[static_cast<std::size_t>(i)] < kInf &&
-          (u < 0 || best[static_cast<std::size_t>(i)] < best[static_cast<std::size_t>(u)]))
-        u = i;
-    if (u < 0) break;
-    done[static_cast<std::size_t>(u)] = 1;
+  detail::label_setting(best, std::less<double>(), [&](std::size_t u) {
     for (int v = 0; v < k; ++v) {
-      if (v == u) continue;
-      const double t = std::max(nodes[static_cast<std::size_t>(v)].e, best[static_cast<std::size_t>(u)] + g.separation(u, v));
-      if (t <= nodes[static_cast<std::size_t>(v)].l + 1e-9 && t < best[static_cast<std::size_t>(v)]) best[static_cast<std::size_t>(v)] = t;
+      const auto vu = static_cast<std::size_t>(v);
+      const double t = std::max(nodes[vu].e, best[u] + g.separation(static_cast<int>(u), v));
+      if (t <= nodes[vu].l + 1e-9 && t < best[vu]) best[vu] = t;
     }
-  }
+  });
   return best;
 }
 

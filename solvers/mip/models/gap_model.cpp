@@ -4,6 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+
+#include "models/label_setting.hpp"
 
 namespace exsched::mip {
 
@@ -79,37 +82,24 @@ GapModel::GapModel(const Problem& p, GapFormulation f) : p_(&p), formulation_(f)
     return p.visits[cand[a]].duration + p.t(p.visits[cand[a]].to, p.visits[cand[b]].from);
   };
   std::vector<double> e(c), l(c);
-  {
-    std::vector<char> done(c, 0);
+  for (std::size_t a = 0; a < c; ++a) {
+    const Visit& v = p.visits[cand[a]];
+    e[a] = std::max(v.window_open, r.t_begin + p.t(r.start, v.from));
+    l[a] = std::min(v.window_close, r.t_end - v.duration - p.t(v.to, r.end));
+  }
+  // Forward, earliest first; a visit that cannot start in its window is no
+  // way through.
+  detail::label_setting(e, std::less<double>(), [&](std::size_t u) {
+    if (e[u] > p.visits[cand[u]].window_close + kTimeEps) return;
+    for (std::size_t b = 0; b < c; ++b)
+      e[b] = std::min(e[b], std::max(p.visits[cand[b]].window_open, e[u] + sep(u, b)));
+  });
+  // Backward, latest first, through the visits some path can hold.
+  detail::label_setting(l, std::greater<double>(), [&](std::size_t u) {
+    if (e[u] > l[u] + kTimeEps) return;
     for (std::size_t a = 0; a < c; ++a)
-      e[a] = std::max(p.visits[cand[a]].window_open, r.t_begin + p.t(r.start, p.visits[cand[a]].from));
-    for (std::size_t round = 0; round < c; ++round) {
-      std::size_t best = c;
-      for (std::size_t a = 0; a < c; ++a)
-        if (!done[a] && (best == c || e[a] < e[best])) best = a;
-      done[best] = 1;
-      if (e[best] > p.visits[cand[best]].window_close + kTimeEps) continue;  // cannot start: no shortcut through it
-      for (std::size_t b = 0; b < c; ++b)
-        if (!done[b] && b != best)
-          e[b] = std::min(e[b], std::max(p.visits[cand[b]].window_open, e[best] + sep(best, b)));
-    }
-  }
-  {
-    std::vector<char> done(c, 0);
-    for (std::size_t a = 0; a < c; ++a) {
-      const Visit& v = p.visits[cand[a]];
-      l[a] = std::min(v.window_close, r.t_end - v.duration - p.t(v.to, r.end));
-    }
-    for (std::size_t round = 0; round < c; ++round) {
-      std::size_t best = c;
-      for (std::size_t a = 0; a < c; ++a)
-        if (!done[a] && (best == c || l[a] > l[best])) best = a;
-      done[best] = 1;
-      if (e[best] > l[best] + kTimeEps) continue;  // not on any feasible path
-      for (std::size_t a = 0; a < c; ++a)
-        if (!done[a] && a != best) l[a] = std::max(l[a], std::min(p.visits[cand[a]].window_close, l[best] - sep(a, best)));
-    }
-  }
+      l[a] = std::max(l[a], std::min(p.visits[cand[a]].window_close, l[u] - sep(a, u)));
+  });
   // The end is reachable directly or through some visit.
   double arrive_end = r.t_begin + p.t(r.start, r.end);
   for (std::size_t a = 0; a < c; ++a)
