@@ -221,6 +221,7 @@ TEST(Pipeline, EveryRequestSolverGivesTheSameEarliestRequests) {
 TEST(Gaps, IntervalGapsAreThePipelinesGaps) {
   auto pipeline = make_solver("hill-climb");
   auto gap_backend = make_gap_solver("hill-climb");
+  std::size_t fewer = 0;
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
     const Problem p = office(seed);
     const Result whole = pipeline->solve(p, {});
@@ -245,25 +246,14 @@ TEST(Gaps, IntervalGapsAreThePipelinesGaps) {
       if (!p.visit(sv.visit).required) optional.push_back(sv);
     EXPECT_EQ(optional, from_gaps) << "seed " << seed;
     EXPECT_GT(from_gaps.size(), 0u);
-  }
-  // Without a fill only the requests are used: every gap offers at least what
-  // it offers after earlier gaps took visits, and some later gap strictly more.
-  std::size_t fewer = 0;
-  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
-    const Problem p = office(seed);
+    // Without a fill only the requests are used: every gap offers at least
+    // what it offers after earlier gaps took visits, and some gap strictly more.
     const IntervalGaps bare = interval_gaps(p);
-    const IntervalGaps filled = interval_gaps(p, [&](const GapProblem& gp) {
-      std::vector<VisitId> taken;
-      if (gp.problem.visits.empty()) return taken;
-      const Result g = gap_backend->solve(gp.problem, {});
-      for (const ScheduledVisit& sv : g.schedule.routes.at(0).visits) taken.push_back(gp.parent[idx(sv.visit)]);
-      return taken;
-    });
-    ASSERT_EQ(bare.problems.size(), filled.problems.size());
-    EXPECT_EQ(bare.problems[0].parent, filled.problems[0].parent);
+    ASSERT_EQ(bare.problems.size(), ig.problems.size());
+    EXPECT_EQ(bare.problems[0].parent, ig.problems[0].parent);
     for (std::size_t g = 0; g < bare.problems.size(); ++g) {
-      EXPECT_LE(filled.problems[g].parent.size(), bare.problems[g].parent.size());
-      fewer += filled.problems[g].parent.size() < bare.problems[g].parent.size();
+      EXPECT_LE(ig.problems[g].parent.size(), bare.problems[g].parent.size());
+      fewer += ig.problems[g].parent.size() < bare.problems[g].parent.size();
       for (VisitId v : bare.problems[g].parent) EXPECT_FALSE(p.visit(v).required);
     }
   }
