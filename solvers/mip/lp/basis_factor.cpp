@@ -42,7 +42,7 @@ bool BasisFactor::factor(int m, const std::vector<SparseColumn>& cols, FactorKin
                          int dense_limit) {
   m_ = m;
   etas_.clear();
-  eta_nnz_ = 0;
+  eta_entries_.clear();
   dense_.reset();
   sparse_.reset();
   if (m == 0) return true;
@@ -98,21 +98,23 @@ void BasisFactor::ftran(std::vector<double>& x) const {
   } else {
     klu_solve(sparse_->symbolic, sparse_->numeric, m_, 1, x.data(), &sparse_->common);
   }
+  const Entry* pool = eta_entries_.data();
   for (const Eta& e : etas_) {
     const auto p = static_cast<std::size_t>(e.p);
     const double xp = x[p] / e.pivot;
     x[p] = xp;
     if (xp == 0.0) continue;
-    for (const Entry& a : e.others) x[static_cast<std::size_t>(a.index)] -= a.value * xp;
+    for (const Entry* a = pool + e.begin; a != pool + e.end; ++a) x[static_cast<std::size_t>(a->index)] -= a->value * xp;
   }
 }
 
 void BasisFactor::btran(std::vector<double>& x) const {
   if (m_ == 0) return;
+  const Entry* pool = eta_entries_.data();
   for (auto it = etas_.rbegin(); it != etas_.rend(); ++it) {
     const auto p = static_cast<std::size_t>(it->p);
     double s = x[p];
-    for (const Entry& a : it->others) s -= a.value * x[static_cast<std::size_t>(a.index)];
+    for (const Entry* a = pool + it->begin; a != pool + it->end; ++a) s -= a->value * x[static_cast<std::size_t>(a->index)];
     x[p] = s / it->pivot;
   }
   if (dense_) {
@@ -127,13 +129,12 @@ void BasisFactor::btran(std::vector<double>& x) const {
 bool BasisFactor::update(int p, const std::vector<double>& alpha) {
   const double pivot = alpha[static_cast<std::size_t>(p)];
   if (!(std::abs(pivot) > kMinUpdatePivot)) return false;
-  Eta e{p, pivot, {}};
+  const std::size_t begin = eta_entries_.size();
   for (int i = 0; i < m_; ++i) {
     const double a = alpha[static_cast<std::size_t>(i)];
-    if (i != p && std::abs(a) > kEtaDrop) e.others.push_back({i, a});
+    if (i != p && std::abs(a) > kEtaDrop) eta_entries_.push_back({i, a});
   }
-  eta_nnz_ += e.others.size() + 1;
-  etas_.push_back(std::move(e));
+  etas_.push_back({p, pivot, begin, eta_entries_.size()});
   return true;
 }
 

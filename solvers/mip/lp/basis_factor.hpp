@@ -41,14 +41,14 @@ class BasisFactor {
 
   int num_updates() const { return static_cast<int>(etas_.size()); }
   /// Nonzeros stored in the eta file, to trigger early refactorisation.
-  std::size_t eta_nonzeros() const { return eta_nnz_; }
+  std::size_t eta_nonzeros() const { return eta_entries_.size() + etas_.size(); }
   bool is_sparse() const { return sparse_ != nullptr; }
 
  private:
   struct Eta {
     int p;
     double pivot;
-    std::vector<Entry> others;  // (i, alpha_i), i != p
+    std::size_t begin, end;  // its (i, alpha_i), i != p, in eta_entries_
   };
   struct Dense;
   struct Sparse;
@@ -56,7 +56,7 @@ class BasisFactor {
   std::unique_ptr<Dense> dense_;
   std::unique_ptr<Sparse> sparse_;
   std::vector<Eta> etas_;
-  std::size_t eta_nnz_ = 0;
+  std::vector<Entry> eta_entries_;  // one pool for every eta (no allocation per update)
 };
 
 /// Picks a nonsingular basis among `candidates` (column vectors of the full

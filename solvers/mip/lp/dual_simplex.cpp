@@ -19,6 +19,11 @@ struct Candidate {
   double range;      // ub - lb, infinite when the variable cannot flip
 };
 
+struct HeapKey {
+  double ratio;
+  int cand;  // index into the candidates
+};
+
 // Smallest steepest-edge weight kept (the true weights are >= 1 for slack
 // rows and stay well away from 0; this only guards round-off).
 constexpr double kMinWeight = 1e-6;
@@ -31,10 +36,16 @@ constexpr double kPivotMismatch = 1e-7;
 RunResult run_dual(SimplexState& s) {
   const auto m = static_cast<std::size_t>(s.m);
   const auto N = static_cast<std::size_t>(s.total());
-  std::vector<double> rho(m), alpha(m), tau(m), flipcol(m), row(N, 0.0);
-  std::vector<char> mark(N, 0);
+  auto& [rho, alpha, tau, flipcol, row, mark, flips, touched] = s.dual_scratch;
+  SimplexState::clear_row(row, touched, mark);
+  rho.resize(m);
+  alpha.resize(m);
+  tau.resize(m);
+  flipcol.resize(m);
+  row.resize(N, 0.0);
+  mark.resize(N, 0);
   std::vector<Candidate> cands;
-  std::vector<int> flips, touched;
+  std::vector<HeapKey> heap;
   int retries = 0;
   for (;;) {
     if (s.need_refactor) {
@@ -77,12 +88,14 @@ RunResult run_dual(SimplexState& s) {
     // feasible direction reduces the infeasibility of row r.
     cands.clear();
     for (const int jj : touched) {
+      // Cheapest tests first: the row value was just written, the status is a byte.
       const auto j = static_cast<std::size_t>(jj);
-      if (s.pos[j] >= 0 || s.is_fixed(jj)) continue;
       const double a = row[j];
       if (std::abs(a) <= s.opt.pivot_tol) continue;
+      const VarStatus st = s.status[j];
+      if (st == VarStatus::basic) continue;
       double signed_d = 0.0;
-      switch (s.status[j]) {
+      switch (st) {
         case VarStatus::at_lower:
           if (!(sigma * a > 0.0)) continue;
           signed_d = s.d[j];
@@ -94,6 +107,7 @@ RunResult run_dual(SimplexState& s) {
         default:  // free: moves either way, its reduced cost is (close to) zero
           break;
       }
+      if (s.is_fixed(jj)) continue;
       const double aa = std::abs(a);
       const double sd = std::max(signed_d, 0.0);
       const double range = s.is_boxed(static_cast<int>(j)) ? s.work_ub[j] - s.work_lb[j] : kInf;
@@ -109,32 +123,37 @@ RunResult run_dual(SimplexState& s) {
     // Breakpoints in ratio order from a heap (only the ones passed are
     // popped): a boxed candidate is flipped while the slope stays above
     // primal_tol after it; the first that would end the slope stops the pass.
-    auto later = [](const Candidate& a, const Candidate& b) { return a.ratio > b.ratio; };
-    std::make_heap(cands.begin(), cands.end(), later);
-    std::size_t live = cands.size();  // cands[0, live) is the heap; the rest were flipped
+    // The heap holds (ratio, candidate) keys, small to move.
+    heap.clear();
+    for (std::size_t k = 0; k < cands.size(); ++k) heap.push_back({cands[k].ratio, static_cast<int>(k)});
+    auto later = [](const HeapKey& a, const HeapKey& b) { return a.ratio > b.ratio; };
+    std::make_heap(heap.begin(), heap.end(), later);
+    std::size_t live = heap.size();  // heap[0, live) is the heap; the rest were flipped
     bool stopped = false;
     while (live > 0) {
-      const Candidate& c = cands.front();
+      const Candidate& c = cands[static_cast<std::size_t>(heap.front().cand)];
       if (slope - c.abs_alpha * c.range <= s.opt.primal_tol) {
         stopped = true;
         break;
       }
       slope -= c.abs_alpha * c.range;
       flips.push_back(c.j);
-      std::pop_heap(cands.begin(), cands.begin() + static_cast<std::ptrdiff_t>(live), later);
+      std::pop_heap(heap.begin(), heap.begin() + static_cast<std::ptrdiff_t>(live), later);
       --live;
     }
     if (stopped) {
       // Harris' two passes over the candidates not flipped: the relaxed bound,
       // then the largest |alpha| among the ratios within it.
       double theta_max = kInf;
-      for (std::size_t k = 0; k < live; ++k) theta_max = std::min(theta_max, cands[k].relaxed);
+      for (std::size_t k = 0; k < live; ++k) theta_max = std::min(theta_max, cands[static_cast<std::size_t>(heap[k].cand)].relaxed);
       double best_alpha = 0.0;
-      for (std::size_t k = 0; k < live; ++k)
-        if (cands[k].ratio <= theta_max && cands[k].abs_alpha > best_alpha) {
-          best_alpha = cands[k].abs_alpha;
-          q = cands[k].j;
+      for (std::size_t k = 0; k < live; ++k) {
+        const Candidate& c = cands[static_cast<std::size_t>(heap[k].cand)];
+        if (c.ratio <= theta_max && c.abs_alpha > best_alpha) {
+          best_alpha = c.abs_alpha;
+          q = c.j;
         }
+      }
     }
     if (q < 0) {
       // Dual unbounded: row r cannot be made feasible. Confirm it on a fresh

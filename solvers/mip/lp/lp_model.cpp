@@ -8,10 +8,14 @@ namespace exsched::mip {
 
 namespace {
 
-void check_bounds(double lb, double ub, const std::string& what) {
-  if (std::isnan(lb) || std::isnan(ub)) throw std::invalid_argument(what + ": NaN bound");
-  if (lb > ub) throw std::invalid_argument(what + ": lower bound above upper bound");
-  if (lb == kInf || ub == -kInf) throw std::invalid_argument(what + ": bound excludes every value");
+// `what` names the caller and `name` the column or row (the message is only
+// built on failure: models add thousands of rows).
+void check_bounds(double lb, double ub, const char* what, const std::string& name) {
+  const char* problem = std::isnan(lb) || std::isnan(ub) ? "NaN bound"
+                        : lb > ub                        ? "lower bound above upper bound"
+                        : lb == kInf || ub == -kInf      ? "bound excludes every value"
+                                                         : nullptr;
+  if (problem) throw std::invalid_argument(std::string(what) + " '" + name + "': " + problem);
 }
 
 // "c12" / "r7". (Built by append: GCC 12 warns falsely on "c" + to_string.)
@@ -24,7 +28,7 @@ std::string default_name(char prefix, std::size_t k) {
 }  // namespace
 
 int LpModel::add_col(double cost, double lb, double ub, std::string name) {
-  check_bounds(lb, ub, "LpModel::add_col '" + name + "'");
+  check_bounds(lb, ub, "LpModel::add_col", name);
   if (!std::isfinite(cost)) throw std::invalid_argument("LpModel::add_col: cost is not finite");
   cost_.push_back(cost);
   col_lb_.push_back(lb);
@@ -35,7 +39,7 @@ int LpModel::add_col(double cost, double lb, double ub, std::string name) {
 }
 
 int LpModel::add_row(double lb, double ub, std::span<const Entry> entries, std::string name) {
-  check_bounds(lb, ub, "LpModel::add_row '" + name + "'");
+  check_bounds(lb, ub, "LpModel::add_row", name);
   std::vector<Entry> row(entries.begin(), entries.end());
   for (const Entry& e : row) {
     if (e.index < 0 || e.index >= num_cols())
@@ -74,13 +78,13 @@ void LpModel::set_cost(int j, double c) {
 }
 
 void LpModel::set_col_bounds(int j, double lb, double ub) {
-  check_bounds(lb, ub, "LpModel::set_col_bounds");
+  check_bounds(lb, ub, "LpModel::set_col_bounds", col_name(j));
   col_lb_[static_cast<std::size_t>(j)] = lb;
   col_ub_[static_cast<std::size_t>(j)] = ub;
 }
 
 void LpModel::set_row_bounds(int i, double lb, double ub) {
-  check_bounds(lb, ub, "LpModel::set_row_bounds");
+  check_bounds(lb, ub, "LpModel::set_row_bounds", row_name(i));
   row_lb_[static_cast<std::size_t>(i)] = lb;
   row_ub_[static_cast<std::size_t>(i)] = ub;
 }

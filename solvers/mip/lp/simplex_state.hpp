@@ -49,6 +49,13 @@ class SimplexState {
   bool need_refactor = true;
   bool perturbed = false;
 
+  // --- scratch of the dual simplex (kept between runs: no allocation per solve)
+  struct DualScratch {
+    std::vector<double> rho, alpha, tau, flipcol, row;  // row: size n+m, zero outside `touched`
+    std::vector<char> mark;                            // size n+m, zero outside `touched`
+    std::vector<int> flips, touched;
+  } dual_scratch;
+
   // --- counters and limits ---------------------------------------------------
   std::int64_t iterations = 0;       // in the current solve() call
   std::int64_t primal_iterations = 0;  // of those, by the primal simplex
