@@ -195,7 +195,9 @@ Result MipGapSolver::solve(const Problem& p, const SolveOptions& opt) {
     bnb.node_limit = opt.node_limit;
     bnb.relative_gap = opt.relative_gap;
     bnb.seed = opt.seed;
-    bnb.progress = [&](const std::string& line) { log(opt.log_level, LogLevel::info, name() + " " + line); };
+    // (Only when someone reads it: formatting the line costs about 1% of an office gap.)
+    if (opt.log_level >= LogLevel::info)
+      bnb.progress = [&](const std::string& line) { log(opt.log_level, LogLevel::info, name() + " " + line); };
     auto subtour = model.make_subtour_separator();
     auto clique = model.make_clique_separator();
     auto rounding = model.make_rounding_heuristic();

@@ -139,16 +139,26 @@ class CliqueSeparator final : public CutSeparator {
     const auto& nodes = g.nodes();
     const int k = static_cast<int>(nodes.size());
     conflict_.assign(static_cast<std::size_t>(k), std::vector<char>(static_cast<std::size_t>(k), 0));
-    std::vector<std::vector<double>> reach;
-    for (int i = 0; i < k; ++i) reach.push_back(earliest_after(g, i));
+    // j follows i on some route when earliest_after(i) reaches it; the
+    // direct step i -> j (the first label that search sets) settles most
+    // pairs, and all of them when the separations obey the triangle
+    // inequality (no path through other visits arrives earlier), so the full
+    // search runs only for the visits that need it.
+    std::vector<std::vector<double>> reach(static_cast<std::size_t>(k));
+    auto follows = [&](int i, int j) {
+      const auto iu = static_cast<std::size_t>(i), ju = static_cast<std::size_t>(j);
+      if (std::max(nodes[ju].e, nodes[iu].e + g.separation(i, j)) <= nodes[ju].l + 1e-9) return true;
+      if (g.triangle_inequality()) return false;
+      if (reach[iu].empty()) reach[iu] = earliest_after(g, i);
+      return reach[iu][ju] < kInf;
+    };
     for (int i = 0; i < k; ++i)
       for (int j = i + 1; j < k; ++j) {
         const int gi = g.problem().visit(nodes[static_cast<std::size_t>(i)].visit).mutex;
         const int gj = g.problem().visit(nodes[static_cast<std::size_t>(j)].visit).mutex;
         const bool same_group = gi >= 0 && gi == gj;
-        const bool together = reach[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] < kInf ||
-                              reach[static_cast<std::size_t>(j)][static_cast<std::size_t>(i)] < kInf;
-        if (same_group || !together) conflict_[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] = conflict_[static_cast<std::size_t>(j)][static_cast<std::size_t>(i)] = 1;
+        if (same_group || !(follows(i, j) || follows(j, i)))
+          conflict_[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] = conflict_[static_cast<std::size_t>(j)][static_cast<std::size_t>(i)] = 1;
       }
   }
   std::string name() const override { return "clique"; }

@@ -43,7 +43,7 @@ std::string GapModel::unsupported_reason(const Problem& p) {
   return {};
 }
 
-double GapModel::separation(int from, int to) const {
+double GapModel::compute_separation(int from, int to) const {
   const Robot& r = p_->robots[0];
   double s = 0.0;
   SiteId a = r.start, b = r.end;
@@ -116,6 +116,14 @@ GapModel::GapModel(const Problem& p, GapFormulation f) : p_(&p), formulation_(f)
     nodes_.push_back({visit_id(i), reward, e[a], std::max(e[a], l[a]), -1, -1, {}});
   }
   const int k = static_cast<int>(nodes_.size());
+  sep_stride_ = static_cast<std::size_t>(k) + 1;
+  sep_.assign(sep_stride_ * sep_stride_, 0.0);
+  for (int a = kStart; a < k; ++a)
+    for (int b = 0; b <= k; ++b) {
+      if (a == b) continue;
+      sep_[static_cast<std::size_t>(a + 1) * sep_stride_ + static_cast<std::size_t>(b)] = compute_separation(a, b == k ? kEnd : b);
+    }
+  triangle_ = separations_obey_triangle();
   // Whether some window is narrower than the interval allows.
   bool windows = false;
   for (const Node& nd : nodes_) {
@@ -278,21 +286,21 @@ bool GapModel::budget_is_exact(bool windows) const {
   // s_ab + s_bc >= s_ac (start a, visits b, end c): then no visit waits, and
   // every prefix (suffix) of the route is at least the direct separation
   // from the start (to the end), which is what e_i and l_i ask.
-  if (windows) return false;
+  if (windows || !triangle_) return false;
   for (const Node& nd : nodes_)
     if (!p_->visit(nd.visit).reward.is_constant()) return false;
+  return true;
+}
+
+bool GapModel::separations_obey_triangle() const {
   const int k = static_cast<int>(nodes_.size());
-  // sep[a][c] for a in start, 0..k-1 and c in 0..k-1, end (index k).
-  std::vector<double> sep(static_cast<std::size_t>((k + 1) * (k + 1)));
-  auto at = [&](int a, int c) -> double& { return sep[static_cast<std::size_t>((a + 1) * (k + 1) + c)]; };
-  for (int a = -1; a < k; ++a)
-    for (int c = 0; c <= k; ++c) at(a, c) = separation(a, c == k ? kEnd : c);
-  for (int a = -1; a < k; ++a)
+  // a in start, 0..k-1; c in 0..k-1, end (index k).
+  for (int a = kStart; a < k; ++a)
     for (int b = 0; b < k; ++b) {
       if (a == b) continue;
-      const double ab = at(a, b);
+      const double ab = separation(a, b);
       for (int c = 0; c <= k; ++c)
-        if (c != b && c != a && ab + at(b, c) < at(a, c) - kTimeEps) return false;
+        if (c != b && c != a && ab + separation(b, c == k ? kEnd : c) < separation(a, c == k ? kEnd : c) - kTimeEps) return false;
     }
   return true;
 }

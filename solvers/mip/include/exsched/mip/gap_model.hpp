@@ -112,14 +112,24 @@ class GapModel {
   static constexpr int kEnd = -2;
   const std::vector<Node>& nodes() const { return nodes_; }
   const std::vector<Arc>& arcs() const { return arcs_; }
-  /// s_ij between two kept visits (or the start / end), as in the model.
-  double separation(int from, int to) const;
+  /// s_ij between two kept visits (or the start / end), as in the model
+  /// (a table filled once the visits are chosen).
+  double separation(int from, int to) const {
+    return sep_[static_cast<std::size_t>(from + 1) * sep_stride_ + static_cast<std::size_t>(to == kEnd ? sep_stride_ - 1 : to)];
+  }
   const Problem& problem() const { return *p_; }
+  /// s_ab + s_bc >= s_ac for the start or a visit a, a visit b, a visit or
+  /// the end c: then no path of visits reaches a visit (or the end) earlier
+  /// than the direct step does.
+  bool triangle_inequality() const { return triangle_; }
 
  private:
   void add_time_flow_rows();
+  // s_ij from the problem (fills sep_).
+  double compute_separation(int from, int to) const;
   // Whether the budget formulation is exact here (see GapFormulation::budget).
   bool budget_is_exact(bool windows) const;
+  bool separations_obey_triangle() const;
   // Time-dependent rewards (gap_rewards.cpp): the pieces of node i's reward
   // on [e_i, l_i], their columns and the rows tying them to y_i and t_i.
   void add_reward_segments(int i);
@@ -130,9 +140,12 @@ class GapModel {
   GapFormulation formulation_;
   MipModel mip_;
   bool infeasible_ = false;
+  bool triangle_ = false;
   int arcs_eliminated_ = 0;
   std::vector<Node> nodes_;
   std::vector<Arc> arcs_;
+  std::vector<double> sep_;  // (start, nodes) x (nodes, end), row-major
+  std::size_t sep_stride_ = 0;
   std::vector<int> node_of_visit_;               // problem visit -> node or -1
   std::vector<std::vector<int>> out_arcs_, in_arcs_;  // per node: arc indices
   std::vector<int> start_arcs_, end_arcs_;
