@@ -68,6 +68,54 @@ TEST(BasisFactor, DenseAndSparseStayExactThroughThirtyUpdates) {
   }
 }
 
+// Rows added with their slacks basic (what cut rounds do): the factor grows
+// a border instead of a fresh LU, and stays exact for the grown basis
+// [B 0; C -I] through further column replacements and further borders.
+TEST(BasisFactor, BorderRowsInterleavedWithUpdatesStayExact) {
+  for (FactorKind kind : {FactorKind::dense, FactorKind::sparse}) {
+    for (int m0 : {1, 6, 30, 80}) {
+      std::mt19937_64 rng(static_cast<std::uint64_t>(m0) * 17 + static_cast<std::uint64_t>(kind));
+      std::uniform_real_distribution<double> u(-1.0, 1.0);
+      int m = m0;
+      auto cols = random_columns(rng, m, m);
+      BasisFactor f;
+      ASSERT_TRUE(f.factor(m, cols, kind, 64));
+      for (int round = 0; round < 6; ++round) {
+        // A few column replacements...
+        for (int k = 0; k < 5; ++k) {
+          auto fresh = random_columns(rng, m, m);
+          const int p = static_cast<int>(rng() % static_cast<std::uint64_t>(m));
+          SparseColumn a = fresh[static_cast<std::size_t>(p)];
+          std::vector<double> alpha(static_cast<std::size_t>(m), 0.0);
+          for (const Entry& e : a) alpha[static_cast<std::size_t>(e.index)] += e.value;
+          f.ftran(alpha);
+          if (!f.update(p, alpha)) continue;
+          cols[static_cast<std::size_t>(p)] = a;
+        }
+        // ...then 1-3 new rows: a coefficient on some basic columns, and the
+        // new slack -e_i basic in the new last position.
+        const int add = 1 + static_cast<int>(rng() % 3);
+        std::vector<SparseColumn> coeffs(static_cast<std::size_t>(add));
+        for (int r = 0; r < add; ++r) {
+          for (int p = 0; p < m; ++p)
+            if (rng() % 3 == 0) {
+              const double v = u(rng);
+              coeffs[static_cast<std::size_t>(r)].push_back({p, v});
+              cols[static_cast<std::size_t>(p)].push_back({m + r, v});
+            }
+        }
+        for (int r = 0; r < add; ++r) cols.push_back({{m + r, -1.0}});
+        f.add_border_rows(coeffs);
+        m += add;
+        ASSERT_EQ(f.size(), m);
+        expect_solves(f, dense(m, cols), rng);
+      }
+      EXPECT_GT(f.num_border_rows(), 5);
+      EXPECT_GT(f.num_updates(), 0);
+    }
+  }
+}
+
 TEST(BasisFactor, SingularBasisIsReportedAndRepaired) {
   const int m = 6;
   std::mt19937_64 rng(5);

@@ -41,6 +41,9 @@ BasisFactor& BasisFactor::operator=(BasisFactor&&) noexcept = default;
 bool BasisFactor::factor(int m, const std::vector<SparseColumn>& cols, FactorKind kind,
                          int dense_limit) {
   m_ = m;
+  m0_ = m;
+  border_.clear();
+  border_entries_.clear();
   etas_.clear();
   eta_entries_.clear();
   dense_.reset();
@@ -89,15 +92,70 @@ bool BasisFactor::factor(int m, const std::vector<SparseColumn>& cols, FactorKin
   return true;
 }
 
+void BasisFactor::base_ftran(std::vector<double>& x) const {
+  // [B0 0; D -I] z = x: z1 = B0^-1 x1, then z_b = d_b^T z - x_b row by row.
+  if (m0_ > 0) {
+    if (dense_) {
+      Eigen::Map<Eigen::VectorXd> v(x.data(), m0_);
+      dense_->tmp = dense_->lu.solve(v);
+      v = dense_->tmp;
+    } else {
+      klu_solve(sparse_->symbolic, sparse_->numeric, m0_, 1, x.data(), &sparse_->common);
+    }
+  }
+  const Entry* pool = border_entries_.data();
+  for (std::size_t b = 0; b < border_.size(); ++b) {
+    double s = -x[static_cast<std::size_t>(m0_) + b];
+    for (const Entry* a = pool + border_[b].begin; a != pool + border_[b].end; ++a) s += a->value * x[static_cast<std::size_t>(a->index)];
+    x[static_cast<std::size_t>(m0_) + b] = s;
+  }
+}
+
+void BasisFactor::base_btran(std::vector<double>& x) const {
+  // [B0^T D^T; 0 -I] y = x: the border rows last to first (y_b = -x_b, and
+  // x loses d_b y_b), then y1 = B0^-T x1.
+  const Entry* pool = border_entries_.data();
+  for (std::size_t b = border_.size(); b-- > 0;) {
+    const double y = -x[static_cast<std::size_t>(m0_) + b];
+    x[static_cast<std::size_t>(m0_) + b] = y;
+    if (y == 0.0) continue;
+    for (const Entry* a = pool + border_[b].begin; a != pool + border_[b].end; ++a) x[static_cast<std::size_t>(a->index)] -= a->value * y;
+  }
+  if (m0_ > 0) {
+    if (dense_) {
+      Eigen::Map<Eigen::VectorXd> v(x.data(), m0_);
+      dense_->tmp = dense_->lu.transpose().solve(v);
+      v = dense_->tmp;
+    } else {
+      klu_tsolve(sparse_->symbolic, sparse_->numeric, m0_, 1, x.data(), &sparse_->common);
+    }
+  }
+}
+
+void BasisFactor::add_border_rows(const std::vector<SparseColumn>& coeffs) {
+  std::vector<double> d;
+  for (const SparseColumn& c : coeffs) {
+    // d = E_1^-T ... E_k^-T c: the eta half of a btran.
+    d.assign(static_cast<std::size_t>(m_), 0.0);
+    for (const Entry& e : c) d[static_cast<std::size_t>(e.index)] += e.value;
+    const Entry* pool = eta_entries_.data();
+    for (auto it = etas_.rbegin(); it != etas_.rend(); ++it) {
+      const auto p = static_cast<std::size_t>(it->p);
+      double s = d[p];
+      for (const Entry* a = pool + it->begin; a != pool + it->end; ++a) s -= a->value * d[static_cast<std::size_t>(a->index)];
+      d[p] = s / it->pivot;
+    }
+    const std::size_t begin = border_entries_.size();
+    for (int i = 0; i < m_; ++i)
+      if (std::abs(d[static_cast<std::size_t>(i)]) > kEtaDrop) border_entries_.push_back({i, d[static_cast<std::size_t>(i)]});
+    border_.push_back({begin, border_entries_.size()});
+    ++m_;
+  }
+}
+
 void BasisFactor::ftran(std::vector<double>& x) const {
   if (m_ == 0) return;
-  if (dense_) {
-    Eigen::Map<Eigen::VectorXd> v(x.data(), m_);
-    dense_->tmp = dense_->lu.solve(v);
-    v = dense_->tmp;
-  } else {
-    klu_solve(sparse_->symbolic, sparse_->numeric, m_, 1, x.data(), &sparse_->common);
-  }
+  base_ftran(x);
   const Entry* pool = eta_entries_.data();
   for (const Eta& e : etas_) {
     const auto p = static_cast<std::size_t>(e.p);
@@ -117,13 +175,7 @@ void BasisFactor::btran(std::vector<double>& x) const {
     for (const Entry* a = pool + it->begin; a != pool + it->end; ++a) s -= a->value * x[static_cast<std::size_t>(a->index)];
     x[p] = s / it->pivot;
   }
-  if (dense_) {
-    Eigen::Map<Eigen::VectorXd> v(x.data(), m_);
-    dense_->tmp = dense_->lu.transpose().solve(v);
-    v = dense_->tmp;
-  } else {
-    klu_tsolve(sparse_->symbolic, sparse_->numeric, m_, 1, x.data(), &sparse_->common);
-  }
+  base_btran(x);
 }
 
 bool BasisFactor::update(int p, const std::vector<double>& alpha) {

@@ -8,6 +8,11 @@
 // B_k = B0 E_1 ... E_k  and  B_k^-1 = E_k^-1 ... E_1^-1 B0^-1
 // (the product form of the inverse). The caller refactorises after
 // LpOptions::refactor_interval updates or when an update looks unstable.
+//
+// Rows added to the LP (cuts) with their slacks basic do not need a fresh
+// LU: the basis becomes [B_k 0; C -I] = [B0 0; D -I] E_1 ... E_k (the etas
+// padded with the identity) with D = C (E_1 ... E_k)^-1, so B0 gets a border
+// row d per new row and the etas stay as they are.
 #include <cstddef>
 #include <memory>
 #include <vector>
@@ -39,6 +44,15 @@ class BasisFactor {
   /// (before the change). Returns false when |alpha[p]| is too small to trust.
   bool update(int p, const std::vector<double>& alpha);
 
+  /// Rows added to the LP with their slacks basic in new last positions:
+  /// `coeffs[i]` holds new row i's coefficients on the basic variables, by
+  /// basis position (< size() at its turn; the other new rows' slacks have
+  /// none). The factorisation grows by a border instead of being computed
+  /// again (see the .cpp); size() grows by coeffs.size().
+  void add_border_rows(const std::vector<SparseColumn>& coeffs);
+  int size() const { return m_; }
+  int num_border_rows() const { return static_cast<int>(border_.size()); }
+
   int num_updates() const { return static_cast<int>(etas_.size()); }
   /// Nonzeros stored in the eta file, to trigger early refactorisation.
   std::size_t eta_nonzeros() const { return eta_entries_.size() + etas_.size(); }
@@ -52,7 +66,17 @@ class BasisFactor {
   };
   struct Dense;
   struct Sparse;
-  int m_ = 0;
+  struct Border {
+    std::size_t begin, end;  // its d (position, value) in border_entries_
+  };
+  // Base solves on the first m0_ entries, then the border rows (positions
+  // m0_, m0_ + 1, ... in order).
+  void base_ftran(std::vector<double>& x) const;
+  void base_btran(std::vector<double>& x) const;
+  int m_ = 0;   // current dimension
+  int m0_ = 0;  // dimension of the LU
+  std::vector<Border> border_;
+  std::vector<Entry> border_entries_;
   std::unique_ptr<Dense> dense_;
   std::unique_ptr<Sparse> sparse_;
   std::vector<Eta> etas_;

@@ -43,6 +43,9 @@ constexpr int kMaxRounds = 6;
 // The final check of a solve refactorises first when this many updates are
 // in the eta file (below, the updated factors are accurate enough).
 constexpr int kVerifyRefactorUpdates = 30;
+// Rows added to the LP are bordered onto its factorisation (no fresh LU)
+// while there are at most this many, or half the rows of the LU.
+constexpr int kMaxBorderRows = 16;
 
 LpStatus from_run(RunResult r) {
   switch (r) {
@@ -251,6 +254,21 @@ int LpSolver::add_rows(std::span<const Row> rows) {
   const int first = s.model.num_rows();
   if (rows.empty()) return first;
   for (const Row& r : rows) s.model.add_row(r.lb, r.ub, r.entries);
+  // A valid factorisation grows a border for the new rows (their slacks are
+  // basic) instead of being computed again, while the border stays small
+  // beside the LU.
+  const int border = s.factor.num_border_rows() + static_cast<int>(rows.size());
+  const bool extend = !s.need_refactor && s.factor.size() == first && border <= std::max(kMaxBorderRows, first / 2);
+  if (extend) {
+    std::vector<detail::SparseColumn> coeffs;
+    for (int i = first; i < s.model.num_rows(); ++i) {
+      detail::SparseColumn c;
+      for (const Entry& e : s.model.row(i))
+        if (const int p = s.pos[static_cast<std::size_t>(e.index)]; p >= 0) c.push_back({p, e.value});
+      coeffs.push_back(std::move(c));
+    }
+    s.factor.add_border_rows(coeffs);
+  }
   std::vector<VarStatus> st = s.status;
   std::vector<double> x = s.x;
   std::vector<int> head = s.head;
@@ -271,7 +289,7 @@ int LpSolver::add_rows(std::span<const Row> rows) {
   s.pos.assign(static_cast<std::size_t>(s.total()), -1);
   for (int r = 0; r < s.m; ++r) s.pos[static_cast<std::size_t>(s.head[static_cast<std::size_t>(r)])] = r;
   s.d.assign(static_cast<std::size_t>(s.total()), 0.0);
-  s.need_refactor = true;
+  s.need_refactor = !extend;
   return first;
 }
 
