@@ -86,6 +86,9 @@ class MipGapSolver final : public Solver {
                                      "weights: one FTRAN less per iteration, usually more iterations)",
                                      {"dse", "devex"}));
       o.push_back({"lp-perturb", T::boolean, "true", "random cost perturbation in every LP solve (against dual degeneracy)"});
+      o.push_back({"drop-implied-rows", T::boolean, "true",
+                   "after the root's reduced-cost fixing, drop the rows its bounds imply (and turn rows left with one "
+                   "unfixed column into bounds) for the rest of the tree"});
     }
     return o;
   }
@@ -137,6 +140,7 @@ Result MipGapSolver::solve(const Problem& p, const SolveOptions& opt) {
       else if (f == "sparse") bnb.lp.factor = mip::FactorKind::sparse;
       bnb.lp.devex_pricing = param_text(specs, opt.params, "pricing") == "devex";
       bnb.lp.perturb = param_bool(specs, opt.params, "lp-perturb");
+      bnb.drop_implied_rows = param_bool(specs, opt.params, "drop-implied-rows");
     }
   } catch (const InputError& e) {
     return no_schedule(name(), Status::error, e.what(), clock);
@@ -211,6 +215,8 @@ Result MipGapSolver::solve(const Problem& p, const SolveOptions& opt) {
     res.stats["root_bound"] = -bs.root_bound;
     res.stats["root_time_s"] = bs.root_time_s;
     res.stats["max_depth"] = bs.max_depth;
+    res.stats["fixed_at_root"] = static_cast<double>(bs.fixed_at_root);
+    res.stats["rows_dropped_at_root"] = static_cast<double>(bs.rows_dropped_at_root);
   } else {
     mip::ReferenceOptions ro;
     ro.time_limit_s = remaining;

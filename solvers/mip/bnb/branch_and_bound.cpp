@@ -112,6 +112,11 @@ class Search {
   }
   bool try_incumbent(std::vector<double> x);
   std::vector<BoundChange> reduced_cost_fixings(double obj) const;
+  // After the root's fixings: rows that the root bounds imply are dropped
+  // from the LP, and a row left with one column that is not fixed becomes
+  // bounds on it (then dropped). Returns the rows dropped, or -1 when the
+  // bounds contradict a row (no solution better than the incumbent).
+  int drop_implied_rows();
   static constexpr int kNodeInfeasible = -2;
   int strong_branch(const std::vector<double>& x, double obj, std::vector<BoundChange>& fixings);
   void apply_bounds(const Node& node);
@@ -257,6 +262,64 @@ std::vector<BoundChange> Search::reduced_cost_fixings(double obj) const {
       out.push_back({j, m.col_ub(j), m.col_ub(j)});
   }
   return out;
+}
+
+int Search::drop_implied_rows() {
+  const LpModel& m = lp_.model();
+  std::vector<char> drop(static_cast<std::size_t>(m.num_rows()), 0);
+  for (int pass = 0; pass < 4; ++pass) {
+    bool tightened = false;
+    for (int i = 0; i < m.num_rows(); ++i) {
+      if (drop[static_cast<std::size_t>(i)]) continue;
+      // Activity range over the bounds (sums of finite or same-signed infinite terms).
+      double lo = 0.0, hi = 0.0, fixed = 0.0, a = 0.0;
+      int free_col = -1, nfree = 0;
+      for (const Entry& e : m.row(i)) {
+        const double l = m.col_lb(e.index), u = m.col_ub(e.index);
+        if (l == u) {
+          fixed += e.value * l;
+        } else {
+          ++nfree;
+          free_col = e.index;
+          a = e.value;
+        }
+        lo += e.value > 0.0 ? e.value * l : e.value * u;
+        hi += e.value > 0.0 ? e.value * u : e.value * l;
+      }
+      const double rl = m.row_lb(i), ru = m.row_ub(i);
+      const double tol = opt_.feasibility_tol * 1e-3 *
+                         (1.0 + std::max(std::isfinite(rl) ? std::abs(rl) : 0.0, std::isfinite(ru) ? std::abs(ru) : 0.0));
+      if (lo >= rl - tol && hi <= ru + tol) {
+        drop[static_cast<std::size_t>(i)] = 1;
+        continue;
+      }
+      if (nfree == 0) return -1;  // every column fixed, and the row violated
+      if (nfree > 1) continue;
+      // rl <= fixed + a x <= ru.
+      const auto k = static_cast<std::size_t>(free_col);
+      double nl = a > 0.0 ? (rl - fixed) / a : (ru - fixed) / a;
+      double nu = a > 0.0 ? (ru - fixed) / a : (rl - fixed) / a;
+      if (model_.integer[k]) {
+        nl = std::ceil(nl - opt_.integrality_tol);
+        nu = std::floor(nu + opt_.integrality_tol);
+      }
+      nl = std::max(nl, m.col_lb(free_col));
+      nu = std::min(nu, m.col_ub(free_col));
+      if (nl > nu + tol) return -1;
+      if (nl > nu) nu = nl;
+      root_lb_[k] = nl;
+      root_ub_[k] = nu;
+      lp_.set_col_bounds(free_col, nl, nu);
+      drop[static_cast<std::size_t>(i)] = 1;
+      tightened = true;
+    }
+    if (!tightened) break;
+  }
+  std::vector<int> rows;
+  for (int i = 0; i < m.num_rows(); ++i)
+    if (drop[static_cast<std::size_t>(i)]) rows.push_back(i);
+  if (!rows.empty()) lp_.remove_rows(rows);
+  return static_cast<int>(rows.size());
 }
 
 void Search::apply_bounds(const Node& node) {
@@ -443,6 +506,28 @@ MipResult Search::run(const std::optional<std::vector<double>>& start, BnbStats&
       }
       stats.fixed_at_root += static_cast<std::int64_t>(fixings.size());
       fixings.clear();
+      // A smaller root LP for the whole tree: drop the rows the fixings made
+      // redundant, and solve again (the optimum is the same; the basis may
+      // have lost rows).
+      const int dropped = opt_.drop_implied_rows ? drop_implied_rows() : 0;
+      if (dropped < 0) {
+        cur.reset();
+        continue;
+      }
+      if (dropped > 0) {
+        stats.rows_dropped_at_root += dropped;
+        if (!solve_lp(obj)) {
+          if (stop_) break;
+          cur.reset();
+          continue;
+        }
+        x.assign(lp_.x().begin(), lp_.x().end());
+        if (!is_fractional(model_, x, opt_.integrality_tol)) {
+          try_incumbent(x);
+          cur.reset();
+          continue;
+        }
+      }
     }
     const int j = opt_.strong_branching_candidates > 0 && cur->depth <= opt_.strong_branching_depth
                       ? strong_branch(x, obj, fixings)

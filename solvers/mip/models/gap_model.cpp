@@ -172,9 +172,11 @@ GapModel::GapModel(const Problem& p, GapFormulation f) : p_(&p), formulation_(f)
       nd.t_col = mip_.add_col(0.0, nd.e, nd.l, false, col_name("t", i));
     }
   } else if (f == GapFormulation::time_flow) {
+    // v_ij = w_ij - e_i x_ij in [0, hi_ij - e_i] (see add_time_flow_rows).
     for (Arc& a : arcs_)
       if (a.from >= 0)
-        a.w_col = mip_.add_col(0.0, 0.0, nodes_[static_cast<std::size_t>(a.from)].l, false, col_name("w", a.from, a.to));
+        a.w_col = mip_.add_col(0.0, 0.0, std::max(0.0, time_flow_latest(a) - nodes_[static_cast<std::size_t>(a.from)].e), false,
+                               col_name("v", a.from, a.to));
   }
 
   for (int i = 0; i < k; ++i) add_reward_segments(i);
@@ -305,20 +307,28 @@ bool GapModel::separations_obey_triangle() const {
   return true;
 }
 
+double GapModel::time_flow_latest(const Arc& a) const {
+  const Node& u = nodes_[static_cast<std::size_t>(a.from)];
+  // Leaving for the end: also in time to get there (l_i may allow a later
+  // start only through a shortcut visit).
+  return a.to == kEnd ? std::min(u.l, p_->robots[0].t_end - separation(a.from, kEnd)) : u.l;
+}
+
 void GapModel::add_time_flow_rows() {
   const Robot& r = p_->robots[0];
   std::vector<Entry> row;
-  // The start of i is carried by the arc it leaves on, inside i's window.
+  // The start of i is carried by the arc it leaves on, inside i's window:
+  // e_i x_ij <= w_ij <= hi_ij x_ij. The model holds v_ij = w_ij - e_i x_ij,
+  // so the lower half is the column bound v_ij >= 0 (one row per arc, not
+  // two; the same relaxation).
   for (const Arc& a : arcs_) {
     if (a.w_col < 0) continue;
-    const Node& u = nodes_[static_cast<std::size_t>(a.from)];
-    // Leaving for the end: also in time to get there (l_i may allow a later
-    // start only through a shortcut visit).
-    const double hi = a.to == kEnd ? std::min(u.l, r.t_end - separation(a.from, kEnd)) : u.l;
-    mip_.lp.add_row(0.0, kInf, {{a.w_col, 1.0}, {a.col, -u.e}}, col_name("wlo", a.from, a.to));
-    mip_.lp.add_row(-kInf, 0.0, {{a.w_col, 1.0}, {a.col, -hi}}, col_name("wup", a.from, a.to));
+    const double room = time_flow_latest(a) - nodes_[static_cast<std::size_t>(a.from)].e;
+    if (room == 0.0) continue;  // v_ij is fixed at 0 by its bounds
+    mip_.lp.add_row(-kInf, 0.0, {{a.w_col, 1.0}, {a.col, -room}}, col_name("vup", a.from, a.to));
   }
-  // Arrival at j (from the start or from a visit) is no later than j's start.
+  // Arrival at j (from the start or from a visit) is no later than j's start:
+  //   sum_i (v_ij + (e_i + s_ij) x_ij) + sum_(s,j) (T0 + s_sj) x_sj <= sum_k (v_jk + e_j x_jk).
   for (int j = 0; j < static_cast<int>(nodes_.size()); ++j) {
     row.clear();
     for (int id : in_arcs_[static_cast<std::size_t>(j)]) {
@@ -328,10 +338,15 @@ void GapModel::add_time_flow_rows() {
         row.push_back({a.col, r.t_begin + s});
       } else {
         row.push_back({a.w_col, 1.0});
-        row.push_back({a.col, s});
+        row.push_back({a.col, nodes_[static_cast<std::size_t>(a.from)].e + s});
       }
     }
-    for (int id : out_arcs_[static_cast<std::size_t>(j)]) row.push_back({arcs_[static_cast<std::size_t>(id)].w_col, -1.0});
+    const double ej = nodes_[static_cast<std::size_t>(j)].e;
+    for (int id : out_arcs_[static_cast<std::size_t>(j)]) {
+      const Arc& a = arcs_[static_cast<std::size_t>(id)];
+      row.push_back({a.w_col, -1.0});
+      row.push_back({a.col, -ej});
+    }
     mip_.lp.add_row(-kInf, 0.0, row, col_name("arrive", j));
   }
 }
@@ -364,7 +379,7 @@ std::optional<std::vector<double>> GapModel::encode(const Schedule& s) const {
     const Arc* arc = arc_of(a, b);
     if (!arc) return false;
     x[static_cast<std::size_t>(arc->col)] = 1.0;
-    if (arc->w_col >= 0) x[static_cast<std::size_t>(arc->w_col)] = start_of_a;
+    if (arc->w_col >= 0) x[static_cast<std::size_t>(arc->w_col)] = start_of_a - nodes_[static_cast<std::size_t>(a)].e;
     return true;
   };
   std::vector<char> seen(nodes_.size(), 0);

@@ -60,9 +60,13 @@ void GapModel::add_reward_segments(int i) {
     row.back() = {nd.y_col, nd.e};
     mip_.lp.add_row(nd.e, kInf, row, piece_name("tlo", i, 0));
   } else {
-    // The start carried on the out-arcs is the start on the chosen piece.
+    // The start carried on the out-arcs, sum_j (v_ij + e_i x_ij), is the
+    // start on the chosen piece.
     std::vector<Entry> row = sum_u;
-    for (int id : out_arcs_[static_cast<std::size_t>(i)]) row.push_back({arcs_[static_cast<std::size_t>(id)].w_col, 1.0});
+    for (int id : out_arcs_[static_cast<std::size_t>(i)]) {
+      row.push_back({arcs_[static_cast<std::size_t>(id)].w_col, 1.0});
+      row.push_back({arcs_[static_cast<std::size_t>(id)].col, nd.e});
+    }
     mip_.lp.add_row(0.0, 0.0, row, piece_name("tflow", i, 0));
   }
 }
@@ -71,7 +75,10 @@ double GapModel::start_value(int i, const std::vector<double>& x) const {
   const Node& nd = nodes_[static_cast<std::size_t>(i)];
   if (nd.t_col >= 0) return x[static_cast<std::size_t>(nd.t_col)];
   double t = 0.0;
-  for (int id : out_arcs_[static_cast<std::size_t>(i)]) t += x[static_cast<std::size_t>(arcs_[static_cast<std::size_t>(id)].w_col)];
+  for (int id : out_arcs_[static_cast<std::size_t>(i)]) {
+    const Arc& a = arcs_[static_cast<std::size_t>(id)];
+    t += x[static_cast<std::size_t>(a.w_col)] + nd.e * x[static_cast<std::size_t>(a.col)];
+  }
   return t;
 }
 

@@ -69,6 +69,7 @@ struct BnbOptions {
   int heuristic_frequency = 20;     // run the primal heuristic every this many nodes (and at the root)
   bool plunge = true;               // depth-first plunging
   bool reduced_cost_fixing = true;  // fix columns whose reduced cost exceeds the gap
+  bool drop_implied_rows = true;    // after the root's fixing: drop the rows its bounds imply
   int strong_branching_candidates = 0;  // reliability branching: unreliable candidates tried per node (0: off)
   int strong_branching_iterations = 25; // dual iterations per trial
   int strong_branching_depth = 10;      // only in nodes up to this depth
@@ -86,6 +87,7 @@ struct BnbStats {
   std::int64_t improvements = 0;
   int max_depth = 0;
   std::int64_t fixed_at_root = 0;   // columns fixed for good by reduced costs at the root
+  std::int64_t rows_dropped_at_root = 0;  // rows those fixings made redundant (drop_implied_rows)
   double root_bound = -kInf;        // after the root cut loop, minimisation form
   double root_time_s = 0.0;
   /// (elapsed s, incumbent objective in minimisation form) at each improvement.

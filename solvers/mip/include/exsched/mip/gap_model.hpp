@@ -44,7 +44,8 @@ enum class GapFormulation {
   big_m,      // t_i per visit, t_j >= t_i + s_ij - M_ij (1 - x_ij) per arc (above)
   time_flow,  // w_ij = start of i when arc i->j is used: e_i x_ij <= w_ij <= l_i x_ij,
               // sum_i (w_ij + s_ij x_ij) <= sum_k w_jk per visit j (start arcs: (t_begin + s_sj) x_sj).
-              // A stronger LP relaxation, twice the columns of the arcs.
+              // A stronger LP relaxation, twice the columns of the arcs. Held as
+              // v_ij = w_ij - e_i x_ij >= 0, so that one row per arc remains.
   budget,     // no start-time variables: arcs, visits and the budget row only. Exact
               // when no window binds, every reward is constant and the separations
               // obey the triangle inequality (otherwise the model falls back to big_m),
@@ -106,7 +107,7 @@ class GapModel {
   struct Arc {
     int from, to;     // node index; kStart / kEnd for the sites
     int col;
-    int w_col = -1;   // time_flow, arcs leaving a visit: start of `from` when used
+    int w_col = -1;   // time_flow, arcs leaving a visit: v = (start of `from`) - e_from when used, else 0
   };
   static constexpr int kStart = -1;
   static constexpr int kEnd = -2;
@@ -125,6 +126,8 @@ class GapModel {
 
  private:
   void add_time_flow_rows();
+  // Latest start of the visit an arc leaves (time_flow: w_ij <= this x_ij).
+  double time_flow_latest(const Arc& a) const;
   // s_ij from the problem (fills sep_).
   double compute_separation(int from, int to) const;
   // Whether the budget formulation is exact here (see GapFormulation::budget).
