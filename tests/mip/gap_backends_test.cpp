@@ -209,6 +209,37 @@ TEST(GapBackends, OptimumEqualsBruteForceWithShortcutTraversals) {
   EXPECT_GE(with_shortcut, 40);
 }
 
+// After the root's reduced-cost fixing, the rows its bounds imply leave the
+// LP for the whole tree (and rows left with one unfixed column become its
+// bounds). The optimum stays the brute-force one, in both formulations with
+// start times, and the rows really go (stats rows_dropped_at_root).
+TEST(GapBackends, RowsDroppedAtTheRootKeepTheOptimum) {
+  int dropped_runs = 0;
+  for (int k = 0; k < 40; ++k) {
+    GapShape g;
+    g.visits = 12 + k % 4;
+    g.mutex = k % 3 == 0;
+    g.traversals = false;
+    g.same_end = true;
+    g.budget = 100.0 + 5.0 * (k % 8);
+    const Problem p = random_gap(60'000 + static_cast<std::uint64_t>(k), g);
+    SCOPED_TRACE(p.name);
+    const double oracle = brute_force_optimum(p);
+    ASSERT_GE(oracle, 0.0);
+    for (const char* f : {"big-m", "time-flow"}) {
+      SolveOptions o;
+      o.params["formulation"] = f;
+      o.params["primal-start"] = "none";  // the root's rounding heuristic: a tree is left to fix columns in
+      const Result r = make_gap_solver("mip")->solve(p, o);
+      ASSERT_EQ(r.status, Status::optimal) << f << ": " << r.message;
+      expect_valid(p, r);
+      EXPECT_NEAR(r.objective.at(0), oracle, 1e-6) << f;
+      dropped_runs += r.stats.at("rows_dropped_at_root") > 0.0;
+    }
+  }
+  EXPECT_GE(dropped_runs, 10);
+}
+
 // validate() rejects such a gap, so a pipeline never makes one; the backends
 // still answer it with a proof rather than a crash or a bogus schedule.
 TEST(GapBackends, GapTooShortToReachTheEndIsInfeasible) {
