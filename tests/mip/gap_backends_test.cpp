@@ -230,6 +230,7 @@ TEST(GapBackends, RowsDroppedAtTheRootKeepTheOptimum) {
       SolveOptions o;
       o.params["formulation"] = f;
       o.params["primal-start"] = "none";  // the root's rounding heuristic: a tree is left to fix columns in
+      o.params["drop-rows-share"] = "0";  // drop whatever the bounds imply, however little
       const Result r = make_gap_solver("mip")->solve(p, o);
       ASSERT_EQ(r.status, Status::optimal) << f << ": " << r.message;
       expect_valid(p, r);

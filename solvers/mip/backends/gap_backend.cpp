@@ -89,6 +89,10 @@ class MipGapSolver final : public Solver {
       o.push_back({"drop-implied-rows", T::boolean, "true",
                    "after the root's reduced-cost fixing, drop the rows its bounds imply (and turn rows left with one "
                    "unfixed column into bounds) for the rest of the tree"});
+      o.push_back({"drop-rows-share", T::real, "0.25",
+                   "drop-implied-rows acts only when at least this share of the LP's rows goes (the smaller LP "
+                   "costs a fresh factorisation and a re-solve)",
+                   0, 1});
     }
     return o;
   }
@@ -141,6 +145,7 @@ Result MipGapSolver::solve(const Problem& p, const SolveOptions& opt) {
       bnb.lp.devex_pricing = param_text(specs, opt.params, "pricing") == "devex";
       bnb.lp.perturb = param_bool(specs, opt.params, "lp-perturb");
       bnb.drop_implied_rows = param_bool(specs, opt.params, "drop-implied-rows");
+      bnb.drop_implied_rows_share = param_real(specs, opt.params, "drop-rows-share");
     }
   } catch (const InputError& e) {
     return no_schedule(name(), Status::error, e.what(), clock);

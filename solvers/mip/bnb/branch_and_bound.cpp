@@ -266,6 +266,13 @@ std::vector<BoundChange> Search::reduced_cost_fixings(double obj) const {
 
 int Search::drop_implied_rows() {
   const LpModel& m = lp_.model();
+  // Work on copies of the bounds: nothing changes unless enough rows go.
+  std::vector<double> lb(static_cast<std::size_t>(m.num_cols())), ub(lb.size());
+  for (int j = 0; j < m.num_cols(); ++j) {
+    lb[static_cast<std::size_t>(j)] = m.col_lb(j);
+    ub[static_cast<std::size_t>(j)] = m.col_ub(j);
+  }
+  std::vector<int> tightened_cols;
   std::vector<char> drop(static_cast<std::size_t>(m.num_rows()), 0);
   for (int pass = 0; pass < 4; ++pass) {
     bool tightened = false;
@@ -275,7 +282,7 @@ int Search::drop_implied_rows() {
       double lo = 0.0, hi = 0.0, fixed = 0.0, a = 0.0;
       int free_col = -1, nfree = 0;
       for (const Entry& e : m.row(i)) {
-        const double l = m.col_lb(e.index), u = m.col_ub(e.index);
+        const double l = lb[static_cast<std::size_t>(e.index)], u = ub[static_cast<std::size_t>(e.index)];
         if (l == u) {
           fixed += e.value * l;
         } else {
@@ -303,13 +310,13 @@ int Search::drop_implied_rows() {
         nl = std::ceil(nl - opt_.integrality_tol);
         nu = std::floor(nu + opt_.integrality_tol);
       }
-      nl = std::max(nl, m.col_lb(free_col));
-      nu = std::min(nu, m.col_ub(free_col));
+      nl = std::max(nl, lb[k]);
+      nu = std::min(nu, ub[k]);
       if (nl > nu + tol) return -1;
       if (nl > nu) nu = nl;
-      root_lb_[k] = nl;
-      root_ub_[k] = nu;
-      lp_.set_col_bounds(free_col, nl, nu);
+      lb[k] = nl;
+      ub[k] = nu;
+      tightened_cols.push_back(free_col);
       drop[static_cast<std::size_t>(i)] = 1;
       tightened = true;
     }
@@ -318,7 +325,16 @@ int Search::drop_implied_rows() {
   std::vector<int> rows;
   for (int i = 0; i < m.num_rows(); ++i)
     if (drop[static_cast<std::size_t>(i)]) rows.push_back(i);
-  if (!rows.empty()) lp_.remove_rows(rows);
+  // Removing rows costs a fresh factorisation and a re-solve: only worth it
+  // when a good share of the LP goes.
+  if (rows.empty() || static_cast<double>(rows.size()) < opt_.drop_implied_rows_share * m.num_rows()) return 0;
+  for (int j : tightened_cols) {
+    const auto k = static_cast<std::size_t>(j);
+    root_lb_[k] = lb[k];
+    root_ub_[k] = ub[k];
+    lp_.set_col_bounds(j, lb[k], ub[k]);
+  }
+  lp_.remove_rows(rows);
   return static_cast<int>(rows.size());
 }
 

@@ -123,14 +123,23 @@ RunResult run_dual(SimplexState& s) {
     // Breakpoints in ratio order from a heap (only the ones passed are
     // popped): a boxed candidate is flipped while the slope stays above
     // primal_tol after it; the first that would end the slope stops the pass.
-    // The heap holds (ratio, candidate) keys, small to move.
+    // The heap holds (ratio, candidate) keys, small to move. Most
+    // iterations flip nothing: when no candidate at the smallest ratio can
+    // be flipped, the pass would stop at once, and the heap is not built.
     heap.clear();
     for (std::size_t k = 0; k < cands.size(); ++k) heap.push_back({cands[k].ratio, static_cast<int>(k)});
+    bool flip_possible = false;
+    {
+      double r0 = kInf;
+      for (const Candidate& c : cands) r0 = std::min(r0, c.ratio);
+      for (const Candidate& c : cands)
+        flip_possible = flip_possible || (c.ratio == r0 && slope - c.abs_alpha * c.range > s.opt.primal_tol);
+    }
     auto later = [](const HeapKey& a, const HeapKey& b) { return a.ratio > b.ratio; };
-    std::make_heap(heap.begin(), heap.end(), later);
+    if (flip_possible) std::make_heap(heap.begin(), heap.end(), later);
     std::size_t live = heap.size();  // heap[0, live) is the heap; the rest were flipped
-    bool stopped = false;
-    while (live > 0) {
+    bool stopped = !flip_possible && live > 0;
+    while (!stopped && live > 0) {
       const Candidate& c = cands[static_cast<std::size_t>(heap.front().cand)];
       if (slope - c.abs_alpha * c.range <= s.opt.primal_tol) {
         stopped = true;

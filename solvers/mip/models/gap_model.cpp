@@ -295,15 +295,18 @@ bool GapModel::budget_is_exact(bool windows) const {
 }
 
 bool GapModel::separations_obey_triangle() const {
-  const int k = static_cast<int>(nodes_.size());
-  // a in start, 0..k-1; c in 0..k-1, end (index k).
-  for (int a = kStart; a < k; ++a)
-    for (int b = 0; b < k; ++b) {
-      if (a == b) continue;
-      const double ab = separation(a, b);
-      for (int c = 0; c <= k; ++c)
-        if (c != b && c != a && ab + separation(b, c == k ? kEnd : c) < separation(a, c == k ? kEnd : c) - kTimeEps) return false;
+  // Rows of sep_: a in start, 0..k-1 (row a + 1); columns c in 0..k-1, end (k).
+  const std::size_t k = nodes_.size(), w = sep_stride_;
+  for (std::size_t ra = 0; ra <= k; ++ra) {
+    const double* from_a = sep_.data() + ra * w;
+    for (std::size_t b = 0; b < k; ++b) {
+      if (ra == b + 1) continue;
+      const double ab = from_a[b];
+      const double* from_b = sep_.data() + (b + 1) * w;
+      for (std::size_t c = 0; c <= k; ++c)
+        if (ab + from_b[c] < from_a[c] - kTimeEps && c != b && c + 1 != ra) return false;
     }
+  }
   return true;
 }
 

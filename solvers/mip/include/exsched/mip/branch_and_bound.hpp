@@ -69,7 +69,8 @@ struct BnbOptions {
   int heuristic_frequency = 20;     // run the primal heuristic every this many nodes (and at the root)
   bool plunge = true;               // depth-first plunging
   bool reduced_cost_fixing = true;  // fix columns whose reduced cost exceeds the gap
-  bool drop_implied_rows = true;    // after the root's fixing: drop the rows its bounds imply
+  bool drop_implied_rows = true;    // after the root's fixing: drop the rows its bounds imply...
+  double drop_implied_rows_share = 0.25;  // ...when at least this share of the LP's rows goes
   int strong_branching_candidates = 0;  // reliability branching: unreliable candidates tried per node (0: off)
   int strong_branching_iterations = 25; // dual iterations per trial
   int strong_branching_depth = 10;      // only in nodes up to this depth
