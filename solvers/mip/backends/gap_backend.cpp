@@ -47,7 +47,7 @@ int reward_objective(const Problem& p) {
 
 class MipGapSolver final : public Solver {
  public:
-  explicit MipGapSolver(Engine e) : engine_(e) {}
+  explicit MipGapSolver(Engine e) : engine_(e), specs_(options()) {}
   std::string name() const override { return engine_name(engine_); }
 
   std::vector<OptionSpec> options() const override {
@@ -108,13 +108,14 @@ class MipGapSolver final : public Solver {
 
  private:
   Engine engine_;
+  std::vector<OptionSpec> specs_;
 };
 
 Result MipGapSolver::solve(const Problem& p, const SolveOptions& opt) {
   const Deadline clock(opt.time_limit_s);
   Result res;
   res.backend = name();
-  const auto specs = options();
+  const std::vector<OptionSpec>& specs = specs_;  // options(), built once (about 2% of a small gap)
   std::string start_backend;
   double start_time = 1.0;
   long long start_idle = 20;
@@ -152,7 +153,7 @@ Result MipGapSolver::solve(const Problem& p, const SolveOptions& opt) {
   }
   if (const Support s = supports(p); !s.ok) return no_schedule(name(), Status::unsupported, s.reason, clock);
   const int obj_index = reward_objective(p);
-  const mip::GapModel model(p, formulation);
+  const mip::GapModel model(p, formulation, /*names=*/false);
   res.stats["visits_kept"] = model.num_visits_kept();
   res.stats["arcs"] = model.num_arcs();
   res.stats["arcs_eliminated"] = model.arcs_eliminated();

@@ -10,12 +10,13 @@ namespace {
 
 // `what` names the caller and `name` the column or row (the message is only
 // built on failure: models add thousands of rows).
-void check_bounds(double lb, double ub, const char* what, const std::string& name) {
+template <class Name>
+void check_bounds(double lb, double ub, const char* what, const Name& name) {
   const char* problem = std::isnan(lb) || std::isnan(ub) ? "NaN bound"
                         : lb > ub                        ? "lower bound above upper bound"
                         : lb == kInf || ub == -kInf      ? "bound excludes every value"
                                                          : nullptr;
-  if (problem) throw std::invalid_argument(std::string(what) + " '" + name + "': " + problem);
+  if (problem) throw std::invalid_argument(std::string(what) + " '" + name() + "': " + problem);
 }
 
 // "c12" / "r7". (Built by append: GCC 12 warns falsely on "c" + to_string.)
@@ -28,18 +29,17 @@ std::string default_name(char prefix, std::size_t k) {
 }  // namespace
 
 int LpModel::add_col(double cost, double lb, double ub, std::string name) {
-  check_bounds(lb, ub, "LpModel::add_col", name);
+  check_bounds(lb, ub, "LpModel::add_col", [&] { return name; });
   if (!std::isfinite(cost)) throw std::invalid_argument("LpModel::add_col: cost is not finite");
   cost_.push_back(cost);
   col_lb_.push_back(lb);
   col_ub_.push_back(ub);
-  if (name.empty()) name = default_name('c', cost_.size() - 1);
-  col_names_.push_back(std::move(name));
+  col_names_.push_back(std::move(name));  // empty: col_name() makes the default
   return num_cols() - 1;
 }
 
 int LpModel::add_row(double lb, double ub, std::span<const Entry> entries, std::string name) {
-  check_bounds(lb, ub, "LpModel::add_row", name);
+  check_bounds(lb, ub, "LpModel::add_row", [&] { return name; });
   std::vector<Entry> row(entries.begin(), entries.end());
   for (const Entry& e : row) {
     if (e.index < 0 || e.index >= num_cols())
@@ -62,8 +62,7 @@ int LpModel::add_row(double lb, double ub, std::span<const Entry> entries, std::
   row_start_.push_back(entries_.size());
   row_lb_.push_back(lb);
   row_ub_.push_back(ub);
-  if (name.empty()) name = default_name('r', row_lb_.size() - 1);
-  row_names_.push_back(std::move(name));
+  row_names_.push_back(std::move(name));  // empty: row_name() makes the default
   return num_rows() - 1;
 }
 
@@ -77,14 +76,24 @@ void LpModel::set_cost(int j, double c) {
   cost_[static_cast<std::size_t>(j)] = c;
 }
 
+std::string LpModel::col_name(int j) const {
+  const std::string& s = col_names_[static_cast<std::size_t>(j)];
+  return s.empty() ? default_name('c', static_cast<std::size_t>(j)) : s;
+}
+
+std::string LpModel::row_name(int i) const {
+  const std::string& s = row_names_[static_cast<std::size_t>(i)];
+  return s.empty() ? default_name('r', static_cast<std::size_t>(i)) : s;
+}
+
 void LpModel::set_col_bounds(int j, double lb, double ub) {
-  check_bounds(lb, ub, "LpModel::set_col_bounds", col_name(j));
+  check_bounds(lb, ub, "LpModel::set_col_bounds", [&] { return col_name(j); });
   col_lb_[static_cast<std::size_t>(j)] = lb;
   col_ub_[static_cast<std::size_t>(j)] = ub;
 }
 
 void LpModel::set_row_bounds(int i, double lb, double ub) {
-  check_bounds(lb, ub, "LpModel::set_row_bounds", row_name(i));
+  check_bounds(lb, ub, "LpModel::set_row_bounds", [&] { return row_name(i); });
   row_lb_[static_cast<std::size_t>(i)] = lb;
   row_ub_[static_cast<std::size_t>(i)] = ub;
 }

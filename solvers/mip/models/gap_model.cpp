@@ -17,7 +17,7 @@ constexpr double kTimeEps = 1e-9;
 constexpr int kVisitPriority = 2;
 constexpr int kArcPriority = 1;
 
-std::string col_name(const char* prefix, int a, int b = -1000) {
+std::string make_name(const char* prefix, int a, int b = -1000) {
   std::string s(prefix);
   auto part = [&s](int v) {
     s.push_back('_');
@@ -30,6 +30,10 @@ std::string col_name(const char* prefix, int a, int b = -1000) {
   return s;
 }
 }  // namespace
+
+std::string GapModel::name(const char* prefix, int a, int b) const {
+  return names_ ? make_name(prefix, a, b) : std::string();
+}
 
 std::string GapModel::unsupported_reason(const Problem& p) {
   if (p.robots.size() != 1) return "the gap MIP models exactly one robot";
@@ -56,7 +60,7 @@ double GapModel::compute_separation(int from, int to) const {
   return s + p_->t(a, b);
 }
 
-GapModel::GapModel(const Problem& p, GapFormulation f) : p_(&p), formulation_(f) {
+GapModel::GapModel(const Problem& p, GapFormulation f, bool names) : p_(&p), formulation_(f), names_(names) {
   const Robot& r = p.robots[0];
   mip_.name = p.name.empty() ? "gap" : p.name;
   mip_.objective_scale = -1.0;  // maximise reward = minimise its negation
@@ -135,12 +139,12 @@ GapModel::GapModel(const Problem& p, GapFormulation f) : p_(&p), formulation_(f)
   formulation_ = f;
   for (int i = 0; i < k; ++i) {
     Node& nd = nodes_[static_cast<std::size_t>(i)];
-    nd.y_col = mip_.add_col(-nd.reward, 0.0, 1.0, true, col_name("y", i), kVisitPriority);
+    nd.y_col = mip_.add_col(-nd.reward, 0.0, 1.0, true, name("y", i), kVisitPriority);
   }
   out_arcs_.assign(static_cast<std::size_t>(k), {});
   in_arcs_.assign(static_cast<std::size_t>(k), {});
   auto add_arc = [&](int a, int b) {
-    const int col = mip_.add_col(0.0, 0.0, 1.0, true, col_name("x", a, b), kArcPriority);
+    const int col = mip_.add_col(0.0, 0.0, 1.0, true, name("x", a, b), kArcPriority);
     const int id = static_cast<int>(arcs_.size());
     arcs_.push_back({a, b, col});
     if (a >= 0) out_arcs_[static_cast<std::size_t>(a)].push_back(id);
@@ -169,14 +173,14 @@ GapModel::GapModel(const Problem& p, GapFormulation f) : p_(&p), formulation_(f)
   if (f == GapFormulation::big_m) {
     for (int i = 0; i < k; ++i) {
       Node& nd = nodes_[static_cast<std::size_t>(i)];
-      nd.t_col = mip_.add_col(0.0, nd.e, nd.l, false, col_name("t", i));
+      nd.t_col = mip_.add_col(0.0, nd.e, nd.l, false, name("t", i));
     }
   } else if (f == GapFormulation::time_flow) {
     // v_ij = w_ij - e_i x_ij in [0, hi_ij - e_i] (see add_time_flow_rows).
     for (Arc& a : arcs_)
       if (a.from >= 0)
         a.w_col = mip_.add_col(0.0, 0.0, std::max(0.0, time_flow_latest(a) - nodes_[static_cast<std::size_t>(a.from)].e), false,
-                               col_name("v", a.from, a.to));
+                               name("v", a.from, a.to));
   }
 
   for (int i = 0; i < k; ++i) add_reward_segments(i);
@@ -194,10 +198,10 @@ GapModel::GapModel(const Problem& p, GapFormulation f) : p_(&p), formulation_(f)
     const int y = nodes_[static_cast<std::size_t>(i)].y_col;
     row.assign({{y, -1.0}});
     for (int a : in_arcs_[static_cast<std::size_t>(i)]) row.push_back({arcs_[static_cast<std::size_t>(a)].col, 1.0});
-    mip_.lp.add_row(0.0, 0.0, row, col_name("in", i));
+    mip_.lp.add_row(0.0, 0.0, row, name("in", i));
     row.assign({{y, -1.0}});
     for (int a : out_arcs_[static_cast<std::size_t>(i)]) row.push_back({arcs_[static_cast<std::size_t>(a)].col, 1.0});
-    mip_.lp.add_row(0.0, 0.0, row, col_name("out", i));
+    mip_.lp.add_row(0.0, 0.0, row, name("out", i));
   }
   if (f == GapFormulation::time_flow) add_time_flow_rows();
   // Time along the arcs between visits, with the tightest big-M. The arcs
@@ -213,10 +217,10 @@ GapModel::GapModel(const Problem& p, GapFormulation f) : p_(&p), formulation_(f)
       const Node& nd = nodes_[static_cast<std::size_t>(i)];
       if (a.from < 0) {
         const double lift = r.t_begin + separation(kStart, i) - nd.e;
-        if (lift > kTimeEps) mip_.lp.add_row(nd.e, kInf, {{nd.t_col, 1.0}, {a.col, -lift}}, col_name("from_start", i));
+        if (lift > kTimeEps) mip_.lp.add_row(nd.e, kInf, {{nd.t_col, 1.0}, {a.col, -lift}}, name("from_start", i));
       } else {
         const double lift = nd.l + separation(i, kEnd) - r.t_end;
-        if (lift > kTimeEps) mip_.lp.add_row(-kInf, nd.l, {{nd.t_col, 1.0}, {a.col, lift}}, col_name("to_end", i));
+        if (lift > kTimeEps) mip_.lp.add_row(-kInf, nd.l, {{nd.t_col, 1.0}, {a.col, lift}}, name("to_end", i));
       }
       continue;
     }
@@ -227,7 +231,7 @@ GapModel::GapModel(const Problem& p, GapFormulation f) : p_(&p), formulation_(f)
     if (big_m <= 0.0) continue;  // t_v >= t_u + s holds for every t in the boxes
     // t_v - t_u - M x_uv >= s - M
     mip_.lp.add_row(s - big_m, kInf, {{v.t_col, 1.0}, {u.t_col, -1.0}, {a.col, -big_m}},
-                    col_name("time", a.from, a.to));
+                    name("time", a.from, a.to));
   }
   // Arrival bounds aggregated over the arcs into (out of) a visit: at most
   // one of them is used, and it bounds the start from below (above):
@@ -245,7 +249,7 @@ GapModel::GapModel(const Problem& p, GapFormulation f) : p_(&p), formulation_(f)
         const double lift = nodes_[static_cast<std::size_t>(a.from)].e + separation(a.from, j) - v.e;
         if (lift > kTimeEps) row.push_back({a.col, -lift});
       }
-      if (row.size() > 1) mip_.lp.add_row(v.e, kInf, row, col_name("early", j));
+      if (row.size() > 1) mip_.lp.add_row(v.e, kInf, row, name("early", j));
       row.assign({{v.t_col, 1.0}});
       for (int id : out_arcs_[static_cast<std::size_t>(j)]) {
         const Arc& a = arcs_[static_cast<std::size_t>(id)];
@@ -253,7 +257,7 @@ GapModel::GapModel(const Problem& p, GapFormulation f) : p_(&p), formulation_(f)
         const double lift = v.l + separation(j, a.to) - nodes_[static_cast<std::size_t>(a.to)].l;
         if (lift > kTimeEps) row.push_back({a.col, lift});
       }
-      if (row.size() > 1) mip_.lp.add_row(-kInf, v.l, row, col_name("late", j));
+      if (row.size() > 1) mip_.lp.add_row(-kInf, v.l, row, name("late", j));
     }
   }
   // The time budget, the classic orienteering knapsack: the separations
@@ -328,7 +332,7 @@ void GapModel::add_time_flow_rows() {
     if (a.w_col < 0) continue;
     const double room = time_flow_latest(a) - nodes_[static_cast<std::size_t>(a.from)].e;
     if (room == 0.0) continue;  // v_ij is fixed at 0 by its bounds
-    mip_.lp.add_row(-kInf, 0.0, {{a.w_col, 1.0}, {a.col, -room}}, col_name("vup", a.from, a.to));
+    mip_.lp.add_row(-kInf, 0.0, {{a.w_col, 1.0}, {a.col, -room}}, name("vup", a.from, a.to));
   }
   // Arrival at j (from the start or from a visit) is no later than j's start:
   //   sum_i (v_ij + (e_i + s_ij) x_ij) + sum_(s,j) (T0 + s_sj) x_sj <= sum_k (v_jk + e_j x_jk).
@@ -350,7 +354,7 @@ void GapModel::add_time_flow_rows() {
       row.push_back({a.w_col, -1.0});
       row.push_back({a.col, -ej});
     }
-    mip_.lp.add_row(-kInf, 0.0, row, col_name("arrive", j));
+    mip_.lp.add_row(-kInf, 0.0, row, name("arrive", j));
   }
 }
 

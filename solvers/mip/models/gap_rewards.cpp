@@ -11,11 +11,6 @@ namespace {
 constexpr double kTimeEps = 1e-9;
 constexpr int kSegmentPriority = 2;  // as visit variables: they decide the objective
 
-std::string piece_name(const char* prefix, int node, int k) {
-  std::string s(prefix);
-  s.append("_").append(std::to_string(node)).append("_").append(std::to_string(k));
-  return s;
-}
 }  // namespace
 
 void GapModel::add_reward_segments(int i) {
@@ -42,23 +37,23 @@ void GapModel::add_reward_segments(int i) {
     const double alpha = rw.at(t0) - beta * t0;
     const int kk = static_cast<int>(k);
     Segment sg{t0, t1, alpha, beta, -1, -1};
-    sg.z_col = mip_.add_col(-alpha, 0.0, 1.0, true, piece_name("z", i, kk), kSegmentPriority);
-    sg.u_col = mip_.add_col(-beta, 0.0, t1, false, piece_name("u", i, kk));
-    mip_.lp.add_row(0.0, kInf, {{sg.u_col, 1.0}, {sg.z_col, -t0}}, piece_name("ulo", i, kk));
-    mip_.lp.add_row(-kInf, 0.0, {{sg.u_col, 1.0}, {sg.z_col, -t1}}, piece_name("uup", i, kk));
+    sg.z_col = mip_.add_col(-alpha, 0.0, 1.0, true, name("z", i, kk), kSegmentPriority);
+    sg.u_col = mip_.add_col(-beta, 0.0, t1, false, name("u", i, kk));
+    mip_.lp.add_row(0.0, kInf, {{sg.u_col, 1.0}, {sg.z_col, -t0}}, name("ulo", i, kk));
+    mip_.lp.add_row(-kInf, 0.0, {{sg.u_col, 1.0}, {sg.z_col, -t1}}, name("uup", i, kk));
     pick.push_back({sg.z_col, 1.0});
     sum_u.push_back({sg.u_col, -1.0});
     nd.segments.push_back(sg);
   }
-  mip_.lp.add_row(0.0, 0.0, pick, piece_name("piece", i, 0));
+  mip_.lp.add_row(0.0, 0.0, pick, name("piece", i, 0));
   if (formulation_ == GapFormulation::big_m) {
     // t_i - sum_k u_ik in [e_i (1 - y_i), l_i (1 - y_i)]: equal when visited.
     std::vector<Entry> row = sum_u;
     row.push_back({nd.t_col, 1.0});
     row.push_back({nd.y_col, nd.l});
-    mip_.lp.add_row(-kInf, nd.l, row, piece_name("tup", i, 0));
+    mip_.lp.add_row(-kInf, nd.l, row, name("tup", i, 0));
     row.back() = {nd.y_col, nd.e};
-    mip_.lp.add_row(nd.e, kInf, row, piece_name("tlo", i, 0));
+    mip_.lp.add_row(nd.e, kInf, row, name("tlo", i, 0));
   } else {
     // The start carried on the out-arcs, sum_j (v_ij + e_i x_ij), is the
     // start on the chosen piece.
@@ -67,7 +62,7 @@ void GapModel::add_reward_segments(int i) {
       row.push_back({arcs_[static_cast<std::size_t>(id)].w_col, 1.0});
       row.push_back({arcs_[static_cast<std::size_t>(id)].col, nd.e});
     }
-    mip_.lp.add_row(0.0, 0.0, row, piece_name("tflow", i, 0));
+    mip_.lp.add_row(0.0, 0.0, row, name("tflow", i, 0));
   }
 }
 

@@ -58,7 +58,11 @@ class GapModel {
   /// Why a Problem is not a gap model (empty when it is one).
   static std::string unsupported_reason(const Problem& p);
   /// Builds the model. Precondition: unsupported_reason(p) is empty.
-  explicit GapModel(const Problem& p, GapFormulation f = GapFormulation::big_m);
+  /// `names`: name the columns and rows (y_3, x_s_4, time_2_5, ...) for MPS
+  /// files and messages; without, the LP's default names c<j>, r<i> (a
+  /// solve does not need them, and building them costs about 2% of an
+  /// office gap).
+  explicit GapModel(const Problem& p, GapFormulation f = GapFormulation::big_m, bool names = true);
   /// The formulation built: the one asked for, or big_m when budget was
   /// asked for where it is not exact.
   GapFormulation formulation() const { return formulation_; }
@@ -125,6 +129,8 @@ class GapModel {
   bool triangle_inequality() const { return triangle_; }
 
  private:
+  // "prefix_a_b" (kStart: s, kEnd: e; b left out when -1000), or empty without names.
+  std::string name(const char* prefix, int a, int b = -1000) const;
   void add_time_flow_rows();
   // Latest start of the visit an arc leaves (time_flow: w_ij <= this x_ij).
   double time_flow_latest(const Arc& a) const;
@@ -141,6 +147,7 @@ class GapModel {
 
   const Problem* p_;
   GapFormulation formulation_;
+  bool names_ = true;
   MipModel mip_;
   bool infeasible_ = false;
   bool triangle_ = false;

@@ -52,8 +52,9 @@ class LpModel {
   double row_lb(int i) const { return row_lb_[static_cast<std::size_t>(i)]; }
   double row_ub(int i) const { return row_ub_[static_cast<std::size_t>(i)]; }
   std::span<const Entry> row(int i) const;
-  const std::string& col_name(int j) const { return col_names_[static_cast<std::size_t>(j)]; }
-  const std::string& row_name(int i) const { return row_names_[static_cast<std::size_t>(i)]; }
+  /// The name given to add_col / add_row, or c<j> / r<i> when none was.
+  std::string col_name(int j) const;
+  std::string row_name(int i) const;
 
   void set_cost(int j, double c);
   void set_col_bounds(int j, double lb, double ub);
