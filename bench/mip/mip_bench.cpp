@@ -38,9 +38,29 @@ std::string fixed(double x, int digits) {
 // (empty: each backend's default).
 std::string g_primal_start;
 
+// --set KEY=VALUE: an option every backend that has it gets unless its spec
+// names it (e.g. formulation=time-flow for mip, cbc and glpk alike).
+std::vector<std::pair<std::string, std::string>> g_common;
+
 std::string primal_start_text() {
   if (!g_primal_start.empty()) return g_primal_start;
   return param_text(make_gap_solver("mip")->options(), {}, "primal-start") + " (the default)";
+}
+
+// The --set options as a sentence for the summaries (empty without any).
+std::string common_text() {
+  if (g_common.empty()) return {};
+  std::string s = " Set for every backend that has the option (--set):";
+  for (const auto& [k, v] : g_common) s += " " + k + "=" + v;
+  return s + ".";
+}
+
+void parse_common(const std::vector<std::string>& sets) {
+  for (const std::string& kv : sets) {
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos || eq == 0) throw InputError("--set '" + kv + "': expected KEY=VALUE");
+    g_common.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
+  }
 }
 
 // A backend statistic as CSV text; empty when the backend does not report it.
@@ -96,6 +116,10 @@ Run solve(const std::string& spec, const Problem& p, double limit) {
   if (!g_primal_start.empty() && !o.params.count("primal-start"))
     for (const OptionSpec& s : solver->options())
       if (s.name == "primal-start") o.params["primal-start"] = g_primal_start;
+  for (const auto& [k, v] : g_common)
+    if (!o.params.count(k))
+      for (const OptionSpec& s : solver->options())
+        if (s.name == k) o.params[k] = v;
   // Bad keys or values stop the run before any solve (validate_params checks
   // types, ranges and the choices of text options).
   try {
@@ -175,7 +199,7 @@ void office_summary(const std::string& csv_path, const std::string& md_path, con
      << " candidate tasks per gap on average. Latency per gap: median of " << repeats
      << " identical solves (runs stopped by the time limit are not repeated; wall time of the whole backend call: model, primal start, solve; "
         "CPU: the thread's CPU time for the same call), all backends on the same gap one after the other. "
-        "Primal start of every backend: " << primal_start_text() << ".\n\n"
+        "Primal start of every backend: " << primal_start_text() << "." << common_text() << "\n\n"
      << "| backend | optimal | checker-valid | median latency ms | mean latency ms | max latency ms | median CPU ms |\n"
         "|---|---|---|---|---|---|---|\n";
   for (const std::string& b : backends) {
@@ -306,9 +330,10 @@ int optw(const std::string& dir, double limit, const std::vector<std::string>& b
   }
   std::ofstream md(md_path);
   md << "# The OPTW files, exact backends at " << limit << " s per run\n\nCommand:\n\n    " << command
-     << "\n\nOne thread each, the same gap orienteering model (big-M formulation) for every backend, "
+     << "\n\nOne thread each, the same gap orienteering model (big-M formulation unless stated here) for every backend, "
      << primal_start_text() << " as the primal start. `value` is the checker's objective of the returned schedule; "
-        "`gap` = (bound - value) / value. known = ../shared/instances/optw/known.csv (* = proven optimal there).\n\n"
+        "`gap` = (bound - value) / value. known = ../shared/instances/optw/known.csv (* = proven optimal there)."
+     << common_text() << "\n\n"
      << "| instance | known |";
   for (const std::string& b : backends) md << ' ' << b << " |";
   md << "\n|---|---|";
@@ -377,6 +402,8 @@ int main(int argc, char** argv) {
   of->add_option("--max-visits", max_visits, "skip gaps with more candidate tasks than this (-1: none; for profiling)");
   of->add_option("--primal-start", g_primal_start,
                  "primal start of every backend whose spec does not set primal-start (default: the backends' own)");
+  std::vector<std::string> office_sets;
+  of->add_option("--set", office_sets, "KEY=VALUE for every backend that has option KEY and whose spec does not set it (repeatable)");
   bool summary_only = false;
   of->add_flag("--summary-only", summary_only, "recompute the summary from the CSV without solving");
   auto* op = app.add_subcommand("optw", "the OPTW files against known.csv");
@@ -393,8 +420,11 @@ int main(int argc, char** argv) {
   op->add_option("--primal-start", g_primal_start,
                  "primal start of every backend whose spec does not set primal-start (default: the backends' own)");
   op->add_flag("--resume", resume, "skip the (instance, backend) rows already in the CSV");
+  std::vector<std::string> optw_sets;
+  op->add_option("--set", optw_sets, "KEY=VALUE for every backend that has option KEY and whose spec does not set it (repeatable)");
   CLI11_PARSE(app, argc, argv);
   try {
+    parse_common(*of ? office_sets : optw_sets);
     if (*of)
       return office(instances, first_seed, repeats, office_limit, max_visits, split(office_backends), office_csv, office_md,
                     command, summary_only);

@@ -43,6 +43,20 @@ void expect_solves(const BasisFactor& f, const Eigen::MatrixXd& b, std::mt19937_
   EXPECT_LT((b.transpose() * yv - r).norm(), 1e-9 * (1.0 + r.norm()));
 }
 
+// Replaces a random column of the basis by a fresh one (alpha = B^-1 a_new,
+// then the eta update); false when the pivot is too small to trust.
+bool replace_random_column(BasisFactor& f, std::vector<SparseColumn>& cols, int m, std::mt19937_64& rng) {
+  auto fresh = random_columns(rng, m, m);
+  const int p = static_cast<int>(rng() % static_cast<std::uint64_t>(m));
+  SparseColumn a = fresh[static_cast<std::size_t>(p)];
+  std::vector<double> alpha(static_cast<std::size_t>(m), 0.0);
+  for (const Entry& e : a) alpha[static_cast<std::size_t>(e.index)] += e.value;
+  f.ftran(alpha);
+  if (!f.update(p, alpha)) return false;
+  cols[static_cast<std::size_t>(p)] = a;
+  return true;
+}
+
 TEST(BasisFactor, DenseAndSparseStayExactThroughThirtyUpdates) {
   for (FactorKind kind : {FactorKind::dense, FactorKind::sparse}) {
     for (int m : {1, 7, 40, 120}) {
@@ -51,18 +65,8 @@ TEST(BasisFactor, DenseAndSparseStayExactThroughThirtyUpdates) {
       BasisFactor f;
       ASSERT_TRUE(f.factor(m, cols, kind, 64));
       EXPECT_EQ(f.is_sparse(), kind == FactorKind::sparse);
-      for (int k = 0; k < 30; ++k) {
-        // Replace a column: alpha = B^-1 a_new, then the eta update.
-        auto fresh = random_columns(rng, m, m);
-        const int p = static_cast<int>(rng() % static_cast<std::uint64_t>(m));
-        SparseColumn a = fresh[static_cast<std::size_t>(p)];
-        std::vector<double> alpha(static_cast<std::size_t>(m), 0.0);
-        for (const Entry& e : a) alpha[static_cast<std::size_t>(e.index)] += e.value;
-        f.ftran(alpha);
-        if (!f.update(p, alpha)) continue;  // a pivot too small to trust
-        cols[static_cast<std::size_t>(p)] = a;
-        expect_solves(f, dense(m, cols), rng);
-      }
+      for (int k = 0; k < 30; ++k)
+        if (replace_random_column(f, cols, m, rng)) expect_solves(f, dense(m, cols), rng);
       EXPECT_GT(f.num_updates(), 0);
     }
   }
@@ -82,16 +86,7 @@ TEST(BasisFactor, BorderRowsInterleavedWithUpdatesStayExact) {
       ASSERT_TRUE(f.factor(m, cols, kind, 64));
       for (int round = 0; round < 6; ++round) {
         // A few column replacements...
-        for (int k = 0; k < 5; ++k) {
-          auto fresh = random_columns(rng, m, m);
-          const int p = static_cast<int>(rng() % static_cast<std::uint64_t>(m));
-          SparseColumn a = fresh[static_cast<std::size_t>(p)];
-          std::vector<double> alpha(static_cast<std::size_t>(m), 0.0);
-          for (const Entry& e : a) alpha[static_cast<std::size_t>(e.index)] += e.value;
-          f.ftran(alpha);
-          if (!f.update(p, alpha)) continue;
-          cols[static_cast<std::size_t>(p)] = a;
-        }
+        for (int k = 0; k < 5; ++k) replace_random_column(f, cols, m, rng);
         // ...then 1-3 new rows: a coefficient on some basic columns, and the
         // new slack -e_i basic in the new last position.
         const int add = 1 + static_cast<int>(rng() % 3);

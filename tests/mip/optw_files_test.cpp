@@ -14,19 +14,22 @@
 namespace exsched {
 namespace {
 
-Result solve(const Problem& p, const std::string& backend, double limit) {
+Result solve(const Problem& p, const std::string& backend, double limit, const std::string& formulation = "auto") {
   SolveOptions o;
   o.time_limit_s = limit;
+  o.params["formulation"] = formulation;
   return make_gap_solver(backend)->solve(p, o);
 }
 
 struct Known {
   const char* file;
   double value;  // known.csv, proven optimal there
+  const char* formulation = "auto";
 };
 
-// c101 takes about 10 s in Release and minutes under AddressSanitizer, so
-// the sanitizer build proves r101 only.
+// c101 takes seconds in Release and minutes under AddressSanitizer, so
+// the sanitizer build proves r101 only. c105 is proven with the time-flow
+// formulation (about 9 s in Release; big-M does not prove it in 60 s).
 #if defined(__SANITIZE_ADDRESS__)
 constexpr bool kSanitized = true;
 #else
@@ -36,10 +39,13 @@ constexpr bool kSanitized = false;
 TEST(OptwFiles, MipProvesTheKnownOptimum) {
   EXSCHED_REQUIRE_DATA(data);
   std::vector<Known> files = {{"solomon/r101.txt", 198}};
-  if (!kSanitized) files.push_back({"solomon/c101.txt", 320});
+  if (!kSanitized) {
+    files.push_back({"solomon/c101.txt", 320});
+    files.push_back({"solomon/c105.txt", 340, "time-flow"});
+  }
   for (const Known& k : files) {
     const Problem p = read_problem((data / "optw" / k.file).string());
-    const Result r = solve(p, "mip", 300.0);
+    const Result r = solve(p, "mip", 300.0, k.formulation);
     SCOPED_TRACE(k.file);
     ASSERT_EQ(r.status, Status::optimal) << r.message;
     const CheckReport rep = check(p, r.schedule);

@@ -138,13 +138,7 @@ void BasisFactor::add_border_rows(const std::vector<SparseColumn>& coeffs) {
     // d = E_1^-T ... E_k^-T c: the eta half of a btran.
     d.assign(static_cast<std::size_t>(m_), 0.0);
     for (const Entry& e : c) d[static_cast<std::size_t>(e.index)] += e.value;
-    const Entry* pool = eta_entries_.data();
-    for (auto it = etas_.rbegin(); it != etas_.rend(); ++it) {
-      const auto p = static_cast<std::size_t>(it->p);
-      double s = d[p];
-      for (const Entry* a = pool + it->begin; a != pool + it->end; ++a) s -= a->value * d[static_cast<std::size_t>(a->index)];
-      d[p] = s / it->pivot;
-    }
+    eta_btran(d);
     const std::size_t begin = border_entries_.size();
     for (int i = 0; i < m_; ++i)
       if (std::abs(d[static_cast<std::size_t>(i)]) > kEtaDrop) border_entries_.push_back({i, d[static_cast<std::size_t>(i)]});
@@ -166,8 +160,7 @@ void BasisFactor::ftran(std::vector<double>& x) const {
   }
 }
 
-void BasisFactor::btran(std::vector<double>& x) const {
-  if (m_ == 0) return;
+void BasisFactor::eta_btran(std::vector<double>& x) const {
   const Entry* pool = eta_entries_.data();
   for (auto it = etas_.rbegin(); it != etas_.rend(); ++it) {
     const auto p = static_cast<std::size_t>(it->p);
@@ -175,6 +168,11 @@ void BasisFactor::btran(std::vector<double>& x) const {
     for (const Entry* a = pool + it->begin; a != pool + it->end; ++a) s -= a->value * x[static_cast<std::size_t>(a->index)];
     x[p] = s / it->pivot;
   }
+}
+
+void BasisFactor::btran(std::vector<double>& x) const {
+  if (m_ == 0) return;
+  eta_btran(x);
   base_btran(x);
 }
 

@@ -73,6 +73,8 @@ class BasisFactor {
   // m0_, m0_ + 1, ... in order).
   void base_ftran(std::vector<double>& x) const;
   void base_btran(std::vector<double>& x) const;
+  // x := E_1^-T ... E_k^-T x (the etas, last first).
+  void eta_btran(std::vector<double>& x) const;
   int m_ = 0;   // current dimension
   int m0_ = 0;  // dimension of the LU
   std::vector<Border> border_;
