@@ -294,13 +294,21 @@ int Search::drop_implied_rows() {
         hi += e.value > 0.0 ? e.value * u : e.value * l;
       }
       const double rl = m.row_lb(i), ru = m.row_ub(i);
-      const double tol = opt_.feasibility_tol * 1e-3 *
-                         (1.0 + std::max(std::isfinite(rl) ? std::abs(rl) : 0.0, std::isfinite(ru) ? std::abs(ru) : 0.0));
+      const double scale = 1.0 + std::max(std::isfinite(rl) ? std::abs(rl) : 0.0, std::isfinite(ru) ? std::abs(ru) : 0.0);
+      // Dropping asks for a margin far below the LP's tolerances; calling
+      // the bounds contradictory asks for more than the LP and the
+      // incumbent check accept (the LP solution itself satisfies the row
+      // within its primal tolerance).
+      const double tol = opt_.feasibility_tol * 1e-3 * scale;
+      const double contradiction = opt_.feasibility_tol * 10.0 * scale;
       if (lo >= rl - tol && hi <= ru + tol) {
         drop[static_cast<std::size_t>(i)] = 1;
         continue;
       }
-      if (nfree == 0) return -1;  // every column fixed, and the row violated
+      if (nfree == 0) {
+        if (lo < rl - contradiction || hi > ru + contradiction) return -1;  // every column fixed, and the row violated
+        continue;                                                          // (within the tolerances: keep the row)
+      }
       if (nfree > 1) continue;
       // rl <= fixed + a x <= ru.
       const auto k = static_cast<std::size_t>(free_col);
@@ -309,11 +317,18 @@ int Search::drop_implied_rows() {
       if (model_.integer[k]) {
         nl = std::ceil(nl - opt_.integrality_tol);
         nu = std::floor(nu + opt_.integrality_tol);
+      } else {
+        // Round-off must not cut off what the row allows.
+        const double slack = tol / std::max(1.0, std::abs(a));
+        nl -= slack;
+        nu += slack;
       }
       nl = std::max(nl, lb[k]);
       nu = std::min(nu, ub[k]);
-      if (nl > nu + tol) return -1;
-      if (nl > nu) nu = nl;
+      if (nl > nu + contradiction) return -1;
+      if (nl > nu) {  // crossed within the tolerances: keep the row and the bounds
+        continue;
+      }
       lb[k] = nl;
       ub[k] = nu;
       tightened_cols.push_back(free_col);
