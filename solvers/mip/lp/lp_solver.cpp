@@ -44,7 +44,7 @@ constexpr int kMaxRounds = 6;
 // in the eta file (below, the updated factors are accurate enough).
 constexpr int kVerifyRefactorUpdates = 30;
 // Rows added to the LP are bordered onto its factorisation (no fresh LU)
-// while there are at most this many, or half the rows of the LU.
+// while there are at most this many, or half the LP's rows.
 constexpr int kMaxBorderRows = 16;
 
 LpStatus from_run(RunResult r) {
