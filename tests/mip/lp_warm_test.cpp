@@ -109,6 +109,47 @@ TEST(LpWarm, AddedAndRemovedRowsAgreeWithColdSolves) {
   EXPECT_GE(checked, 60);
 }
 
+// Removing rows that are active at the optimum (slacks nonbasic), as the
+// branch-and-bound's root drops rows its bounds imply: each such slack is
+// pivoted into the basis first, so exactly one basic variable per removed
+// active row leaves the basis and the rest of the basis is kept; the
+// re-solve agrees with a cold solve and GLPK.
+TEST(LpWarm, RemovedActiveRowsKeepTheRestOfTheBasis) {
+  int checked = 0;
+  for (int k = 0; k < 40; ++k) {
+    std::mt19937_64 rng(4100 + static_cast<std::uint64_t>(k));
+    const LpModel lp = random_lp(4200 + static_cast<std::uint64_t>(k), 8 + k % 30, 10 + k % 40, 0.3,
+                                 k % 2 ? LpFlavour::boxed : LpFlavour::degenerate);
+    LpSolver s(lp);
+    if (s.solve() != LpStatus::optimal) continue;
+    const LpBasis before = s.basis();
+    std::vector<int> drop;
+    int active = 0;
+    for (int i = 0; i < s.num_rows(); ++i) {
+      const bool is_active = before.rows[static_cast<std::size_t>(i)] != VarStatus::basic;
+      if (rng() % 3 == 0 || (is_active && rng() % 2 == 0)) {
+        drop.push_back(i);
+        active += is_active ? 1 : 0;
+      }
+    }
+    if (active == 0 || static_cast<int>(drop.size()) == s.num_rows()) continue;
+    s.remove_rows(drop);
+    const LpBasis after = s.basis();
+    int basic = 0, left = 0;
+    for (std::size_t j = 0; j < after.cols.size(); ++j) {
+      basic += after.cols[j] == VarStatus::basic ? 1 : 0;
+      left += before.cols[j] == VarStatus::basic && after.cols[j] != VarStatus::basic ? 1 : 0;
+    }
+    for (VarStatus v : after.rows) basic += v == VarStatus::basic ? 1 : 0;
+    EXPECT_EQ(basic, s.num_rows()) << "case " << k;
+    EXPECT_LE(left, active) << "case " << k;
+    const LpStatus st = s.solve();
+    expect_same_as_cold(s, st, std::string("removed active rows, case ").append(std::to_string(k)));
+    ++checked;
+  }
+  EXPECT_GE(checked, 25);
+}
+
 // An optimal basis installed into a fresh solver needs no iterations, and a
 // basis of the wrong shape or a singular one is repaired, not trusted.
 TEST(LpWarm, InstalledBasisIsReusedOrRepaired) {

@@ -44,6 +44,7 @@ RunResult run_dual(SimplexState& s) {
   flipcol.resize(m);
   row.resize(N, 0.0);
   mark.resize(N, 0);
+  if (s.active_rows_dirty) s.build_active_rows();
   std::vector<Candidate> cands;
   std::vector<HeapKey> heap;
   int retries = 0;

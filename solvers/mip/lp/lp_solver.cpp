@@ -233,8 +233,10 @@ int LpSolver::num_rows() const { return impl_->s.m; }
 void LpSolver::set_col_bounds(int j, double lb, double ub) {
   auto& s = impl_->s;
   s.model.set_col_bounds(j, lb, ub);
-  s.lb[static_cast<std::size_t>(j)] = lb;
-  s.ub[static_cast<std::size_t>(j)] = ub;
+  const auto k = static_cast<std::size_t>(j);
+  if ((s.lb[k] == s.ub[k]) != (lb == ub)) s.active_rows_dirty = true;
+  s.lb[k] = lb;
+  s.ub[k] = ub;
 }
 
 void LpSolver::set_row_bounds(int i, double lb, double ub) {
@@ -302,6 +304,40 @@ void LpSolver::remove_rows(std::vector<int> rows) {
   for (int r : rows) {
     if (r < 0 || r >= s.m) throw std::invalid_argument("LpSolver::remove_rows: row index out of range");
     drop[static_cast<std::size_t>(r)] = 1;
+  }
+  // The slack of every dropped row is pivoted into the basis first. A basis B
+  // that holds the slack of row i (column -e_i) gives, without row i and that
+  // column, a square matrix with det = +-det B: the basis of the kept rows is
+  // then square and nonsingular, and no repair (a dense rank search over all
+  // the rows) is needed. The leaving variable is one with the largest |alpha|
+  // in its position, a fixed one when its |alpha| is within a factor 100 (it
+  // leaves at its only value, so x moves less).
+  if (!s.need_refactor || s.refactor()) {
+    std::vector<double> alpha(static_cast<std::size_t>(s.m));
+    for (int r : rows) {
+      const int q = s.n + r;
+      if (s.pos[static_cast<std::size_t>(q)] >= 0) continue;
+      if (s.need_refactor && !s.refactor()) break;
+      std::fill(alpha.begin(), alpha.end(), 0.0);
+      s.add_column(q, 1.0, alpha);
+      s.factor.ftran(alpha);
+      double best_any = 0.0, best_fixed = 0.0;
+      int p_any = -1, p_fixed = -1;
+      for (int p = 0; p < s.m; ++p) {
+        const int v = s.head[static_cast<std::size_t>(p)];
+        if (v >= s.n && drop[static_cast<std::size_t>(v - s.n)]) continue;
+        const double a = std::abs(alpha[static_cast<std::size_t>(p)]);
+        if (a > best_any) best_any = a, p_any = p;
+        if (a > best_fixed && s.lb[static_cast<std::size_t>(v)] == s.ub[static_cast<std::size_t>(v)])
+          best_fixed = a, p_fixed = p;
+      }
+      if (!(best_any > 1e-7)) continue;  // left to install_basis' repair
+      const int p = best_fixed >= 0.01 * best_any ? p_fixed : p_any;
+      const auto v = static_cast<std::size_t>(s.head[static_cast<std::size_t>(p)]);
+      const bool upper = std::isfinite(s.ub[v]) &&
+                         (!std::isfinite(s.lb[v]) || std::abs(s.x[v] - s.ub[v]) < std::abs(s.x[v] - s.lb[v]));
+      s.pivot(p, q, alpha, upper ? VarStatus::at_upper : VarStatus::at_lower);
+    }
   }
   LpModel kept;
   for (int j = 0; j < s.n; ++j)

@@ -46,6 +46,30 @@ void SimplexState::rebuild_after_rows_changed() {
   work_ub = ub;
   work_cost = cost;
   perturbed = false;
+  active_rows_dirty = true;
+}
+
+void SimplexState::build_active_rows() {
+  active_row_start.assign(static_cast<std::size_t>(m) + 1, 0);
+  for (int j = 0; j < n; ++j) {
+    const auto k = static_cast<std::size_t>(j);
+    if (lb[k] == ub[k]) continue;
+    for (int e = col_start[k]; e < col_start[k + 1]; ++e)
+      ++active_row_start[static_cast<std::size_t>(col_entries[static_cast<std::size_t>(e)].index) + 1];
+  }
+  for (int i = 0; i < m; ++i)
+    active_row_start[static_cast<std::size_t>(i) + 1] += active_row_start[static_cast<std::size_t>(i)];
+  active_row_entries.resize(static_cast<std::size_t>(active_row_start.back()));
+  std::vector<int> fill(active_row_start.begin(), active_row_start.end() - 1);
+  for (int j = 0; j < n; ++j) {
+    const auto k = static_cast<std::size_t>(j);
+    if (lb[k] == ub[k]) continue;
+    for (int e = col_start[k]; e < col_start[k + 1]; ++e) {
+      const Entry& en = col_entries[static_cast<std::size_t>(e)];
+      active_row_entries[static_cast<std::size_t>(fill[static_cast<std::size_t>(en.index)]++)] = {j, en.value};
+    }
+  }
+  active_rows_dirty = false;
 }
 
 void SimplexState::slack_basis() {
@@ -249,7 +273,9 @@ void SimplexState::pivot_row(const std::vector<double>& rho, std::vector<double>
     row[slack] = -r;
     mark[slack] = 1;
     touched.push_back(n + i);
-    for (const Entry& e : model.row(i)) {
+    const auto iu = static_cast<std::size_t>(i);
+    for (int t = active_row_start[iu]; t < active_row_start[iu + 1]; ++t) {
+      const Entry& e = active_row_entries[static_cast<std::size_t>(t)];
       const auto j = static_cast<std::size_t>(e.index);
       if (!mark[j]) {
         mark[j] = 1;

@@ -33,6 +33,13 @@ class SimplexState {
   LpOptions opt;
   std::vector<int> col_start;      // CSC copy of A
   std::vector<Entry> col_entries;
+  // CSR copy of A without the columns whose true bounds fix them (lb == ub):
+  // the pivot row needs no entry of a fixed column (it never enters the
+  // basis; its reduced cost is recomputed when a solve ends). Rebuilt by
+  // run_dual() when `active_rows_dirty` (rows or fixings changed).
+  std::vector<int> active_row_start;
+  std::vector<Entry> active_row_entries;
+  bool active_rows_dirty = true;
   std::vector<double> lb, ub;      // true bounds, size n+m
   std::vector<double> work_lb, work_ub;
   std::vector<double> cost;        // true costs, size n+m (slacks 0)
@@ -94,10 +101,13 @@ class SimplexState {
   /// the other bound, and (when shift) shifts the costs of the others by the
   /// smallest amount. Returns the number of variables still dual infeasible.
   int repair_dual(bool shift);
-  /// The pivot row alpha_r = rho^T [A -I], computed row-wise from the
-  /// nonzeros of rho into `row` (size n+m, zero on entry); the indices it
-  /// wrote are appended to `touched` (`mark` flags them, zero on entry).
-  /// clear_row() restores the zeros.
+  /// The CSR copy of the columns that are not fixed (see active_row_start).
+  void build_active_rows();
+  /// The pivot row alpha_r = rho^T [A -I] on the slacks and the columns that
+  /// are not fixed, computed row-wise from the nonzeros of rho into `row`
+  /// (size n+m, zero on entry); the indices it wrote are appended to
+  /// `touched` (`mark` flags them, zero on entry). clear_row() restores the
+  /// zeros. Needs a current build_active_rows().
   void pivot_row(const std::vector<double>& rho, std::vector<double>& row, std::vector<int>& touched,
                  std::vector<char>& mark) const;
   static void clear_row(std::vector<double>& row, std::vector<int>& touched, std::vector<char>& mark);

@@ -96,8 +96,11 @@ class LpSolver {
   /// add_row() for several rows at once, with one update of the solver's copy
   /// of the matrix for all of them. Returns the index of the first.
   int add_rows(std::span<const Row> rows);
-  /// Removes rows (indices in any order); their slacks leave the basis, basic
-  /// columns displaced by that are made nonbasic at a bound.
+  /// Removes rows (indices in any order). The slack of a removed row that is
+  /// nonbasic is first pivoted into the basis (the variable with the largest
+  /// |alpha| leaves, a fixed one when nearly as large, at its nearest bound),
+  /// so the basis of the kept rows is the old one less one variable per such
+  /// row, square and nonsingular without any repair.
   void remove_rows(std::vector<int> rows);
 
   LpBasis basis() const;
