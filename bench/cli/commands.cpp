@@ -140,10 +140,6 @@ void add_solve(CLI::App& app) {
   cmd->callback([] {
     const Problem p = read_problem(path, format_from_string(fmt));
     auto solver = make_solver(backend);
-    if (!model_out.empty()) {
-      const std::string written = write_model_mps(p, model_out);  // throws InputError
-      std::cerr << "exsched: " << written << '\n';
-    }
     SolveOptions so;
     so.time_limit_s = time_limit;
     so.seed = seed;
@@ -152,6 +148,13 @@ void add_solve(CLI::App& app) {
     so.log_level = log_level_from(level);
     so.params = parse_opts(opts);
     validate_params(backend, solver->options(), so.params);
+    if (!model_out.empty()) {
+      // The start-time formulation the backend was given (--opt formulation=...).
+      const auto f = so.params.find("formulation");
+      const std::string written =
+          write_model_mps(p, model_out, f == so.params.end() ? "auto" : f->second);  // throws InputError
+      std::cerr << "exsched: " << written << '\n';
+    }
     CheckedResult cr;
     if (Support s = solver->supports(p); !s.ok) {
       cr.result.status = Status::unsupported;

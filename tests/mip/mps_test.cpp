@@ -59,8 +59,12 @@ TEST(Mps, GapModelsReadBackByGlpkAndCbcHaveOurOptimum) {
     const Result ours = make_gap_solver("mip")->solve(p, o);
     ASSERT_EQ(ours.status, Status::optimal);
     const std::string path = (dir / (p.name + ".mps")).string();
-    const std::string what = write_model_mps(p, path);
-    EXPECT_NE(what.find("gap orienteering model"), std::string::npos);
+    // Both start-time formulations that have an MPS form: same optimum.
+    const bool flow = k % 2 == 1;
+    const std::string what = write_model_mps(p, path, flow ? "time-flow" : "auto");
+    EXPECT_NE(what.find(flow ? "gap orienteering model (time-flow)" : "gap orienteering model (big-M)"),
+              std::string::npos)
+        << what;
     // The file minimises the negated reward.
     EXPECT_NEAR(-glpk_optimum_of_file(path), ours.objective.at(0), 1e-6);
     EXPECT_NEAR(-cbc_optimum_of_file(path), ours.objective.at(0), 1e-6);
@@ -96,6 +100,7 @@ TEST(Mps, FormatCoversEveryRowAndBoundKind) {
 TEST(Mps, UnwritablePathOrUnsupportedProblemIsAnInputError) {
   const Problem p = testing::random_gap(1, {});
   EXPECT_THROW(write_model_mps(p, "/nonexistent-dir/x.mps"), InputError);
+  EXPECT_THROW(write_model_mps(p, "/tmp/never-written.mps", "big-M"), InputError);  // names are lower case
   Problem two = p;
   two.robots.push_back(two.robots[0]);
   EXPECT_THROW(write_model_mps(two, "/tmp/never-written.mps"), InputError);
@@ -118,7 +123,13 @@ TEST(Mps, CliWritesTheModelOrFailsInOneLine) {
   std::ifstream e1(err);
   std::string line;
   std::getline(e1, line);
-  EXPECT_NE(line.find("gap orienteering model written to"), std::string::npos) << line;
+  EXPECT_NE(line.find("gap orienteering model (big-M) written to"), std::string::npos) << line;
+  // --opt formulation=time-flow writes the time-flow model the backend solves.
+  st = std::system((cli + " --opt formulation=time-flow --write-model '" + mps + "' >/dev/null 2>'" + err + "'").c_str());
+  ASSERT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) == 0);
+  std::ifstream e3(err);
+  std::getline(e3, line);
+  EXPECT_NE(line.find("gap orienteering model (time-flow) written to"), std::string::npos) << line;
   // An office interval has requests: its request model is written.
   const std::string office = (dir / "office.json").string(), office_mps = (dir / "office.mps").string();
   st = std::system(("'" + exsched::testing::cli_path() + "' generate office --seed 1 -o '" + office + "'").c_str());

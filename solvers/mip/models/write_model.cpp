@@ -10,14 +10,19 @@
 
 namespace exsched {
 
-std::string write_model_mps(const Problem& p, const std::string& path) {
+std::string write_model_mps(const Problem& p, const std::string& path, const std::string& formulation) {
   std::string text, what;
+  mip::GapFormulation f = mip::GapFormulation::big_m;
+  if (formulation == "time-flow") f = mip::GapFormulation::time_flow;
+  else if (formulation != "auto" && formulation != "big-m" && formulation != "budget")
+    throw InputError("--write-model " + path + ": unknown formulation '" + formulation +
+                     "' (auto, big-m, time-flow or budget)");
   if (!p.has_required()) {
     const std::string why = mip::GapModel::unsupported_reason(p);
     if (!why.empty()) throw InputError("--write-model " + path + ": " + why);
-    const mip::GapModel g(p);
+    const mip::GapModel g(p, f);
     text = mip::to_mps(g.mip());
-    what = "gap orienteering model";
+    what = std::string("gap orienteering model (") + (f == mip::GapFormulation::time_flow ? "time-flow" : "big-M") + ")";
     if (g.infeasible()) what += " (infeasible: the start cannot reach the end in time)";
   } else {
     if (p.robots.size() != 1) throw InputError("--write-model " + path + ": request models need exactly one robot");

@@ -13,7 +13,10 @@ namespace exsched {
 /// (the pipeline's step 2 before any window restriction). Returns a one-line
 /// description ("gap orienteering model: 412 columns, 230 rows"). Throws
 /// InputError naming the path when the problem has no such model or the file
-/// cannot be written.
-std::string write_model_mps(const Problem& p, const std::string& path);
+/// cannot be written. `formulation` is the gap model's start-time
+/// formulation as the backends' option names it: time-flow, or big-m (also
+/// for auto and budget: the budget formulation needs our subtour separation
+/// and has no MPS form); anything else is an InputError.
+std::string write_model_mps(const Problem& p, const std::string& path, const std::string& formulation = "auto");
 
 }  // namespace exsched
