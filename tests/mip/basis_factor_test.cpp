@@ -72,6 +72,45 @@ TEST(BasisFactor, DenseAndSparseStayExactThroughThirtyUpdates) {
   }
 }
 
+// The all-slack basis -I (where every LP starts) needs no LU under
+// FactorKind::automatic: its solves are negations plus the eta file, exact
+// through updates and a border; any other basis, or an explicit kind, is
+// factorised.
+TEST(BasisFactor, SlackBasisNeedsNoLuAndStaysExact) {
+  for (int m : {1, 5, 40, 300}) {
+    std::mt19937_64 rng(9000 + static_cast<std::uint64_t>(m));
+    std::vector<SparseColumn> cols(static_cast<std::size_t>(m));
+    for (int i = 0; i < m; ++i) cols[static_cast<std::size_t>(i)] = {{i, -1.0}};
+    BasisFactor f;
+    ASSERT_TRUE(f.factor(m, cols, FactorKind::automatic, 16));
+    EXPECT_TRUE(f.is_slack_identity());
+    expect_solves(f, dense(m, cols), rng);
+    for (int k = 0; k < 20; ++k)
+      if (replace_random_column(f, cols, m, rng)) expect_solves(f, dense(m, cols), rng);
+    EXPECT_GT(f.num_updates(), 0);
+    BasisFactor g;
+    ASSERT_TRUE(g.factor(m, cols, FactorKind::automatic, 16));  // no longer -I
+    EXPECT_FALSE(g.is_slack_identity());
+    expect_solves(g, dense(m, cols), rng);
+    std::vector<SparseColumn> slack(static_cast<std::size_t>(m));
+    for (int i = 0; i < m; ++i) slack[static_cast<std::size_t>(i)] = {{i, -1.0}};
+    ASSERT_TRUE(g.factor(m, slack, FactorKind::sparse, 16));
+    EXPECT_FALSE(g.is_slack_identity());
+    EXPECT_TRUE(g.is_sparse());
+    // A border on the identity: [-I 0; D -I].
+    BasisFactor h;
+    ASSERT_TRUE(h.factor(m, slack, FactorKind::automatic, 16));
+    SparseColumn d;
+    for (int i = 0; i < m; ++i)
+      if (rng() % 3 == 0) d.push_back({i, 0.5 + static_cast<double>(i % 4)});
+    h.add_border_rows({d});
+    std::vector<SparseColumn> grown = slack;
+    for (const Entry& e : d) grown[static_cast<std::size_t>(e.index)].push_back({m, e.value});
+    grown.push_back({{m, -1.0}});
+    expect_solves(h, dense(m + 1, grown), rng);
+  }
+}
+
 // Rows added with their slacks basic (what cut rounds do): the factor grows
 // a border instead of a fresh LU, and stays exact for the grown basis
 // [B 0; C -I] through further column replacements and further borders.

@@ -48,7 +48,22 @@ bool BasisFactor::factor(int m, const std::vector<SparseColumn>& cols, FactorKin
   eta_entries_.clear();
   dense_.reset();
   sparse_.reset();
+  neg_identity_ = false;
   if (m == 0) return true;
+  if (kind == FactorKind::automatic) {
+    // The slack basis (-I in natural order), where every LP starts: nothing
+    // to factorise, and the solves until the next refactorisation are the
+    // eta file alone.
+    bool identity = true;
+    for (int j = 0; j < m && identity; ++j) {
+      const SparseColumn& c = cols[static_cast<std::size_t>(j)];
+      identity = c.size() == 1 && c[0].index == j && c[0].value == -1.0;
+    }
+    if (identity) {
+      neg_identity_ = true;
+      return true;
+    }
+  }
   const bool use_dense = kind == FactorKind::dense || (kind == FactorKind::automatic && m < dense_limit);
   if (use_dense) {
     auto d = std::make_unique<Dense>();
@@ -94,7 +109,9 @@ bool BasisFactor::factor(int m, const std::vector<SparseColumn>& cols, FactorKin
 
 void BasisFactor::base_ftran(std::vector<double>& x) const {
   // [B0 0; D -I] z = x: z1 = B0^-1 x1, then z_b = d_b^T z - x_b row by row.
-  if (m0_ > 0) {
+  if (neg_identity_) {
+    for (int i = 0; i < m0_; ++i) x[static_cast<std::size_t>(i)] = -x[static_cast<std::size_t>(i)];
+  } else if (m0_ > 0) {
     if (dense_) {
       Eigen::Map<Eigen::VectorXd> v(x.data(), m0_);
       dense_->tmp = dense_->lu.solve(v);
@@ -121,7 +138,9 @@ void BasisFactor::base_btran(std::vector<double>& x) const {
     if (y == 0.0) continue;
     for (const Entry* a = pool + border_[b].begin; a != pool + border_[b].end; ++a) x[static_cast<std::size_t>(a->index)] -= a->value * y;
   }
-  if (m0_ > 0) {
+  if (neg_identity_) {
+    for (int i = 0; i < m0_; ++i) x[static_cast<std::size_t>(i)] = -x[static_cast<std::size_t>(i)];
+  } else if (m0_ > 0) {
     if (dense_) {
       Eigen::Map<Eigen::VectorXd> v(x.data(), m0_);
       dense_->tmp = dense_->lu.transpose().solve(v);

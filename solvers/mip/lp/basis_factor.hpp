@@ -57,6 +57,9 @@ class BasisFactor {
   /// Nonzeros stored in the eta file, to trigger early refactorisation.
   std::size_t eta_nonzeros() const { return eta_entries_.size() + etas_.size(); }
   bool is_sparse() const { return sparse_ != nullptr; }
+  /// The base is -I (the all-slack basis in natural order, FactorKind::automatic):
+  /// no LU, base solves negate.
+  bool is_slack_identity() const { return neg_identity_; }
 
  private:
   struct Eta {
@@ -81,6 +84,7 @@ class BasisFactor {
   std::vector<Entry> border_entries_;
   std::unique_ptr<Dense> dense_;
   std::unique_ptr<Sparse> sparse_;
+  bool neg_identity_ = false;
   std::vector<Eta> etas_;
   std::vector<Entry> eta_entries_;  // one pool for every eta (no allocation per update)
 };
