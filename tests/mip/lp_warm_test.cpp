@@ -143,6 +143,8 @@ TEST(LpWarm, RemovedActiveRowsKeepTheRestOfTheBasis) {
     for (VarStatus v : after.rows) basic += v == VarStatus::basic ? 1 : 0;
     EXPECT_EQ(basic, s.num_rows()) << "case " << k;
     EXPECT_LE(left, active) << "case " << k;
+    // Unnamed rows stay unnamed: their default names follow the new indices.
+    for (int i = 0; i < s.num_rows(); ++i) ASSERT_EQ(s.model().row_name(i), std::string("r").append(std::to_string(i)));
     const LpStatus st = s.solve();
     expect_same_as_cold(s, st, std::string("removed active rows, case ").append(std::to_string(k)));
     ++checked;

@@ -127,8 +127,6 @@ RunResult run_dual(SimplexState& s) {
     // The heap holds (ratio, candidate) keys, small to move. Most
     // iterations flip nothing: when no candidate at the smallest ratio can
     // be flipped, the pass would stop at once, and the heap is not built.
-    heap.clear();
-    for (std::size_t k = 0; k < cands.size(); ++k) heap.push_back({cands[k].ratio, static_cast<int>(k)});
     bool flip_possible = false;
     {
       double r0 = kInf;
@@ -136,34 +134,43 @@ RunResult run_dual(SimplexState& s) {
       for (const Candidate& c : cands)
         flip_possible = flip_possible || (c.ratio == r0 && slope - c.abs_alpha * c.range > s.opt.primal_tol);
     }
-    auto later = [](const HeapKey& a, const HeapKey& b) { return a.ratio > b.ratio; };
-    if (flip_possible) std::make_heap(heap.begin(), heap.end(), later);
-    std::size_t live = heap.size();  // heap[0, live) is the heap; the rest were flipped
-    bool stopped = !flip_possible && live > 0;
-    while (!stopped && live > 0) {
-      const Candidate& c = cands[static_cast<std::size_t>(heap.front().cand)];
-      if (slope - c.abs_alpha * c.range <= s.opt.primal_tol) {
-        stopped = true;
-        break;
-      }
-      slope -= c.abs_alpha * c.range;
-      flips.push_back(c.j);
-      std::pop_heap(heap.begin(), heap.begin() + static_cast<std::ptrdiff_t>(live), later);
-      --live;
-    }
-    if (stopped) {
-      // Harris' two passes over the candidates not flipped: the relaxed bound,
-      // then the largest |alpha| among the ratios within it.
+    // Harris' two passes over the candidates not flipped: the relaxed bound,
+    // then the largest |alpha| among the ratios within it. `at(k)` is the
+    // k-th of `count` such candidates.
+    auto harris = [&](std::size_t count, auto at) {
       double theta_max = kInf;
-      for (std::size_t k = 0; k < live; ++k) theta_max = std::min(theta_max, cands[static_cast<std::size_t>(heap[k].cand)].relaxed);
+      for (std::size_t k = 0; k < count; ++k) theta_max = std::min(theta_max, at(k).relaxed);
       double best_alpha = 0.0;
-      for (std::size_t k = 0; k < live; ++k) {
-        const Candidate& c = cands[static_cast<std::size_t>(heap[k].cand)];
+      for (std::size_t k = 0; k < count; ++k) {
+        const Candidate& c = at(k);
         if (c.ratio <= theta_max && c.abs_alpha > best_alpha) {
           best_alpha = c.abs_alpha;
           q = c.j;
         }
       }
+    };
+    if (!flip_possible) {
+      harris(cands.size(), [&](std::size_t k) -> const Candidate& { return cands[k]; });
+    } else {
+      heap.clear();
+      for (std::size_t k = 0; k < cands.size(); ++k) heap.push_back({cands[k].ratio, static_cast<int>(k)});
+      auto later = [](const HeapKey& a, const HeapKey& b) { return a.ratio > b.ratio; };
+      std::make_heap(heap.begin(), heap.end(), later);
+      std::size_t live = heap.size();  // heap[0, live) is the heap; the rest were flipped
+      bool stopped = false;
+      while (live > 0) {
+        const Candidate& c = cands[static_cast<std::size_t>(heap.front().cand)];
+        if (slope - c.abs_alpha * c.range <= s.opt.primal_tol) {
+          stopped = true;
+          break;
+        }
+        slope -= c.abs_alpha * c.range;
+        flips.push_back(c.j);
+        std::pop_heap(heap.begin(), heap.begin() + static_cast<std::ptrdiff_t>(live), later);
+        --live;
+      }
+      if (stopped)
+        harris(live, [&](std::size_t k) -> const Candidate& { return cands[static_cast<std::size_t>(heap[k].cand)]; });
     }
     if (q < 0) {
       // Dual unbounded: row r cannot be made feasible. Confirm it on a fresh

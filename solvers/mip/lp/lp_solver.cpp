@@ -341,13 +341,13 @@ void LpSolver::remove_rows(std::vector<int> rows) {
   }
   LpModel kept;
   for (int j = 0; j < s.n; ++j)
-    kept.add_col(s.model.cost(j), s.model.col_lb(j), s.model.col_ub(j), s.model.col_name(j));
+    kept.add_col(s.model.cost(j), s.model.col_lb(j), s.model.col_ub(j), s.model.given_col_name(j));
   kept.set_offset(s.model.offset());
   std::vector<VarStatus> st(s.status.begin(), s.status.begin() + s.n);
   std::vector<double> x(s.x.begin(), s.x.begin() + s.n);
   for (int i = 0; i < s.m; ++i) {
     if (drop[static_cast<std::size_t>(i)]) continue;
-    kept.add_row(s.model.row_lb(i), s.model.row_ub(i), s.model.row(i), s.model.row_name(i));
+    kept.add_row(s.model.row_lb(i), s.model.row_ub(i), s.model.row(i), s.model.given_row_name(i));
     st.push_back(s.status[static_cast<std::size_t>(s.n + i)]);
     x.push_back(s.x[static_cast<std::size_t>(s.n + i)]);
   }

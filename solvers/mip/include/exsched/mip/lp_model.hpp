@@ -55,6 +55,10 @@ class LpModel {
   /// The name given to add_col / add_row, or c<j> / r<i> when none was.
   std::string col_name(int j) const;
   std::string row_name(int i) const;
+  /// The name given to add_col / add_row as stored: empty when none was (a
+  /// copy of the model keeps an unnamed row unnamed, not named r<old index>).
+  const std::string& given_col_name(int j) const { return col_names_[static_cast<std::size_t>(j)]; }
+  const std::string& given_row_name(int i) const { return row_names_[static_cast<std::size_t>(i)]; }
 
   void set_cost(int j, double c);
   void set_col_bounds(int j, double lb, double ub);
