@@ -334,9 +334,8 @@ void LpSolver::remove_rows(std::vector<int> rows) {
       if (!(best_any > 1e-7)) continue;  // left to install_basis' repair
       const int p = best_fixed >= 0.01 * best_any ? p_fixed : p_any;
       const auto v = static_cast<std::size_t>(s.head[static_cast<std::size_t>(p)]);
-      const bool upper = std::isfinite(s.ub[v]) &&
-                         (!std::isfinite(s.lb[v]) || std::abs(s.x[v] - s.ub[v]) < std::abs(s.x[v] - s.lb[v]));
-      s.pivot(p, q, alpha, upper ? VarStatus::at_upper : VarStatus::at_lower);
+      // The true bounds: fixings since the last solve are not in the work bounds yet.
+      s.pivot(p, q, alpha, detail::nearest_bound_status(s.x[v], s.lb[v], s.ub[v]));
     }
   }
   LpModel kept;

@@ -186,9 +186,7 @@ bool SimplexState::install_basis(std::vector<VarStatus> wanted) {
     if (status[static_cast<std::size_t>(j)] == VarStatus::basic) {
       // A displaced variable goes to the bound nearest its old value.
       const auto k = static_cast<std::size_t>(j);
-      const bool upper = std::isfinite(work_ub[k]) &&
-                         (!std::isfinite(work_lb[k]) || std::abs(x[k] - work_ub[k]) < std::abs(x[k] - work_lb[k]));
-      status[k] = upper ? VarStatus::at_upper : VarStatus::at_lower;
+      status[k] = nearest_bound_status(x[k], work_lb[k], work_ub[k]);
     }
   for (int i = 0; i < m; ++i) {
     const auto k = static_cast<std::size_t>(head[static_cast<std::size_t>(i)]);

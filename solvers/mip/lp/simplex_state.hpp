@@ -8,6 +8,7 @@
 // possibly infinite; `work_lb`/`work_ub` are the bounds the current phase
 // uses (the true ones except in the dual phase 1, which boxes them).
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <random>
 #include <vector>
@@ -17,6 +18,14 @@
 #include "lp/basis_factor.hpp"
 
 namespace exsched::mip::detail {
+
+/// The status of a variable leaving the basis at value x: the bound of [lb, ub]
+/// nearest x (at_lower when the upper bound is infinite; place_nonbasic()
+/// corrects a status that names an infinite bound).
+inline VarStatus nearest_bound_status(double x, double lb, double ub) {
+  const bool upper = std::isfinite(ub) && (!std::isfinite(lb) || std::abs(x - ub) < std::abs(x - lb));
+  return upper ? VarStatus::at_upper : VarStatus::at_lower;
+}
 
 /// How a simplex run (one phase) ended.
 enum class RunResult { done, infeasible, unbounded, iteration_limit, time_limit, numerical };
