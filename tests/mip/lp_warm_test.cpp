@@ -6,6 +6,8 @@
 
 #include "exsched/mip/lp_solver.hpp"
 #include "exsched/mip/reference.hpp"
+#include "lp/simplex_runs.hpp"
+#include "lp/simplex_state.hpp"
 #include "random_lp.hpp"
 
 namespace exsched::mip {
@@ -173,6 +175,77 @@ TEST(LpWarm, InstalledBasisIsReusedOrRepaired) {
     c.set_basis(all);
     ASSERT_EQ(c.solve(), LpStatus::optimal);
     EXPECT_TRUE(close(a.objective(), c.objective()));
+  }
+}
+
+// The dual steepest-edge weight of basis position i is ||e_i^T B^-1||^2.
+// Starting from the slack basis (where every weight is 1, exactly), both
+// simplex loops keep them exact: the primal phases (which the cleanup after
+// the perturbation runs) as well as the dual simplex after a bound change.
+double worst_weight_error(detail::SimplexState& s) {
+  double worst = 0.0;
+  std::vector<double> rho(static_cast<std::size_t>(s.m));
+  for (int i = 0; i < s.m; ++i) {
+    std::fill(rho.begin(), rho.end(), 0.0);
+    rho[static_cast<std::size_t>(i)] = 1.0;
+    s.factor.btran(rho);
+    double w = 0.0;
+    for (double v : rho) w += v * v;
+    worst = std::max(worst, std::abs(w - s.dse[static_cast<std::size_t>(i)]) / std::max(1.0, w));
+  }
+  return worst;
+}
+
+TEST(LpWarm, EdgeWeightsStayExactThroughBothSimplexLoops) {
+  int primal_pivots = 0, dual_pivots = 0;  // iterations (a primal one may be a bound flip)
+  for (int k = 0; k < 30; ++k) {
+    const LpModel lp = random_lp(3100 + static_cast<std::uint64_t>(k), 12 + k, 18 + k, 0.3, LpFlavour::boxed);
+    LpOptions opt;
+    detail::SimplexState s(lp, opt);
+    ASSERT_TRUE(s.refactor());
+    s.compute_primal();
+    ASSERT_EQ(detail::run_primal(s, true), detail::RunResult::done);
+    ASSERT_EQ(detail::run_primal(s, false), detail::RunResult::done);
+    primal_pivots += static_cast<int>(s.iterations);
+    EXPECT_LE(worst_weight_error(s), 1e-8) << "after the primal simplex, LP " << k;
+    // Push the basic column farthest from its bounds out of them: the dual
+    // simplex (from the optimal, so dual feasible, basis) restores feasibility.
+    int pick = -1;
+    for (int j = 0; j < s.n; ++j)
+      if (s.pos[static_cast<std::size_t>(j)] >= 0 && s.ub[static_cast<std::size_t>(j)] - s.lb[static_cast<std::size_t>(j)] > 0.5) pick = j;
+    if (pick < 0) continue;
+    const auto pk = static_cast<std::size_t>(pick);
+    const double mid = 0.5 * (s.lb[pk] + s.ub[pk]);
+    if (s.x[pk] > mid) s.ub[pk] = s.work_ub[pk] = mid; else s.lb[pk] = s.work_lb[pk] = mid;
+    s.compute_dual();
+    const auto before = s.iterations;
+    const detail::RunResult r = detail::run_dual(s);
+    ASSERT_TRUE(r == detail::RunResult::done || r == detail::RunResult::infeasible);
+    dual_pivots += static_cast<int>(s.iterations - before);
+    EXPECT_LE(worst_weight_error(s), 1e-8) << "after the dual simplex, LP " << k;
+  }
+  EXPECT_GE(primal_pivots, 100);
+  EXPECT_GE(dual_pivots, 10);
+}
+
+// A stored basis carries its weights: installing it unchanged restores them.
+TEST(LpWarm, InstalledBasisKeepsItsEdgeWeights) {
+  for (int k = 0; k < 20; ++k) {
+    const LpModel lp = random_lp(3300 + static_cast<std::uint64_t>(k), 10 + k, 15 + k, 0.3, LpFlavour::boxed);
+    LpSolver a(lp);
+    ASSERT_EQ(a.solve(), LpStatus::optimal);
+    const LpBasis b = a.basis();
+    ASSERT_EQ(static_cast<int>(b.weights.size()), lp.num_rows());
+    int not_one = 0;
+    for (float w : b.weights) not_one += w != 1.0f;
+    LpSolver c(lp);
+    c.set_basis(b);
+    EXPECT_EQ(c.basis().weights, b.weights);
+    ASSERT_EQ(c.solve(), LpStatus::optimal);
+    EXPECT_TRUE(close(a.objective(), c.objective()));
+    if (k == 19) {
+      EXPECT_GT(not_one, 0);  // the weights are not the slack basis' all-ones
+    }
   }
 }
 

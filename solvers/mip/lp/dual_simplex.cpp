@@ -234,30 +234,36 @@ RunResult run_dual(SimplexState& s) {
     s.x[qu] += theta_p;
     s.x[pu] = target;
 
-    // Dual steepest-edge weights (Forrest and Goldfarb 1992).
-    double wr = 0.0;
-    for (double v : rho) wr += v * v;
-    if (s.opt.devex_pricing) {
-      for (std::size_t i = 0; i < m; ++i) {
-        if (i == ru || alpha[i] == 0.0) continue;
-        const double ratio = alpha[i] / aq;
-        s.dse[i] = std::max(s.dse[i], ratio * ratio * wr);
-      }
-    } else {
-      tau = rho;
-      s.factor.ftran(tau);
-      for (std::size_t i = 0; i < m; ++i) {
-        if (i == ru || alpha[i] == 0.0) continue;
-        const double ratio = alpha[i] / aq;
-        s.dse[i] = std::max(s.dse[i] - 2.0 * ratio * tau[i] + ratio * ratio * wr, kMinWeight);
-      }
-    }
-    s.dse[ru] = std::max(wr / (aq * aq), kMinWeight);
+    update_edge_weights(s, ru, alpha, rho, tau);
 
     s.pivot(r, q, alpha, to_lower ? VarStatus::at_lower : VarStatus::at_upper);
     ++s.iterations;
     ++s.total_iterations;
   }
+}
+
+void update_edge_weights(SimplexState& s, std::size_t ru, const std::vector<double>& alpha,
+                         const std::vector<double>& rho, std::vector<double>& tau) {
+  const std::size_t m = alpha.size();
+  const double aq = alpha[ru];
+  double wr = 0.0;
+  for (double v : rho) wr += v * v;
+  if (s.opt.devex_pricing) {
+    for (std::size_t i = 0; i < m; ++i) {
+      if (i == ru || alpha[i] == 0.0) continue;
+      const double ratio = alpha[i] / aq;
+      s.dse[i] = std::max(s.dse[i], ratio * ratio * wr);
+    }
+  } else {
+    tau = rho;
+    s.factor.ftran(tau);
+    for (std::size_t i = 0; i < m; ++i) {
+      if (i == ru || alpha[i] == 0.0) continue;
+      const double ratio = alpha[i] / aq;
+      s.dse[i] = std::max(s.dse[i] - 2.0 * ratio * tau[i] + ratio * ratio * wr, kMinWeight);
+    }
+  }
+  s.dse[ru] = std::max(wr / (aq * aq), kMinWeight);
 }
 
 }  // namespace exsched::mip::detail

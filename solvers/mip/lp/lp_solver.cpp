@@ -183,9 +183,7 @@ LpStatus LpSolver::Impl::run_phases() {
     s.perturbed = false;
     // The primal simplex removes any dual infeasibility this leaves (no flips
     // here: they would break the primal feasibility just reached).
-    const std::int64_t before = s.iterations;
     r = detail::run_primal(s, false);
-    if (s.iterations != before) s.dse.assign(static_cast<std::size_t>(s.m), 1.0);
     if (r == RunResult::unbounded) return LpStatus::unbounded;
     if (r != RunResult::done) return from_run(r);
     // Verify (on a fresh factorisation when the eta file is long); round-off
@@ -342,6 +340,12 @@ void LpSolver::remove_rows(std::vector<int> rows) {
   for (int j = 0; j < s.n; ++j)
     kept.add_col(s.model.cost(j), s.model.col_lb(j), s.model.col_ub(j), s.model.given_col_name(j));
   kept.set_offset(s.model.offset());
+  // The weights of the basic variables that stay, in the new variable order
+  // (columns keep their indices, kept slacks keep their order).
+  std::vector<float> weights;
+  for (int j = 0; j < s.total(); ++j)
+    if (const int p = s.pos[static_cast<std::size_t>(j)]; p >= 0 && !(j >= s.n && drop[static_cast<std::size_t>(j - s.n)]))
+      weights.push_back(static_cast<float>(s.dse[static_cast<std::size_t>(p)]));
   std::vector<VarStatus> st(s.status.begin(), s.status.begin() + s.n);
   std::vector<double> x(s.x.begin(), s.x.begin() + s.n);
   for (int i = 0; i < s.m; ++i) {
@@ -354,7 +358,7 @@ void LpSolver::remove_rows(std::vector<int> rows) {
   s.rebuild_after_rows_changed();
   s.x = std::move(x);
   s.d.assign(static_cast<std::size_t>(s.total()), 0.0);
-  s.install_basis(std::move(st));
+  s.install_basis(std::move(st), &weights);
 }
 
 LpBasis LpSolver::basis() const {
@@ -362,6 +366,9 @@ LpBasis LpSolver::basis() const {
   LpBasis b;
   b.cols.assign(s.status.begin(), s.status.begin() + s.n);
   b.rows.assign(s.status.begin() + s.n, s.status.end());
+  b.weights.reserve(static_cast<std::size_t>(s.m));
+  for (int j = 0; j < s.total(); ++j)
+    if (const int p = s.pos[static_cast<std::size_t>(j)]; p >= 0) b.weights.push_back(static_cast<float>(s.dse[static_cast<std::size_t>(p)]));
   return b;
 }
 
@@ -373,7 +380,7 @@ void LpSolver::set_basis(const LpBasis& b) {
   st.insert(st.end(), b.rows.begin(), b.rows.end());
   s.work_lb = s.lb;
   s.work_ub = s.ub;
-  s.install_basis(std::move(st));
+  s.install_basis(std::move(st), b.weights.empty() ? nullptr : &b.weights);
 }
 
 void LpSolver::reset_basis() { impl_->s.slack_basis(); }

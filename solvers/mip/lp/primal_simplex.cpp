@@ -13,7 +13,7 @@ namespace exsched::mip::detail {
 RunResult run_primal(SimplexState& s, bool phase1) {
   const auto m = static_cast<std::size_t>(s.m);
   const auto N = static_cast<std::size_t>(s.total());
-  std::vector<double> y(m), alpha(m);
+  std::vector<double> y(m), alpha(m), rho(m), tau(m);
   const double ptol = s.opt.primal_tol, dtol = s.opt.dual_tol, htol = s.opt.harris_primal_tol;
   for (;;) {
     if (s.need_refactor) {
@@ -130,6 +130,13 @@ RunResult run_primal(SimplexState& s, bool phase1) {
     const auto pu = static_cast<std::size_t>(p);
     s.x[pu] = leave_bound;
     const VarStatus leaving = leave_bound == s.work_lb[pu] ? VarStatus::at_lower : VarStatus::at_upper;
+    // The dual simplex's weights stay exact across primal pivots (the
+    // cleanup after the perturbation is followed by the next node's dual
+    // simplex on the same basis).
+    std::fill(rho.begin(), rho.end(), 0.0);
+    rho[ru] = 1.0;
+    s.factor.btran(rho);
+    update_edge_weights(s, ru, alpha, rho, tau);
     s.pivot(r, q, alpha, leaving);
     ++s.iterations;
     ++s.primal_iterations;

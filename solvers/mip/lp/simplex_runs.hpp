@@ -20,4 +20,12 @@ RunResult run_dual(SimplexState& s);
 /// Dantzig pricing, Harris ratio test, bound flips of the entering variable.
 RunResult run_primal(SimplexState& s, bool phase1);
 
+/// Dual steepest-edge weights after basis position r is replaced by the
+/// column whose B^-1 a_q is `alpha` (Forrest and Goldfarb 1992); rho is
+/// row r of B^-1, tau scratch. Called by both loops before the pivot, so the
+/// weights stay exact whichever simplex changed the basis. Devex (when
+/// chosen) only grows the weights.
+void update_edge_weights(SimplexState& s, std::size_t r, const std::vector<double>& alpha,
+                         const std::vector<double>& rho, std::vector<double>& tau);
+
 }  // namespace exsched::mip::detail

@@ -155,7 +155,7 @@ bool SimplexState::refactor() {
   return install_basis(status);
 }
 
-bool SimplexState::install_basis(std::vector<VarStatus> wanted) {
+bool SimplexState::install_basis(std::vector<VarStatus> wanted, const std::vector<float>* weights) {
   status = std::move(wanted);
   status.resize(static_cast<std::size_t>(total()), VarStatus::basic);
   std::vector<int> cand;
@@ -196,7 +196,11 @@ bool SimplexState::install_basis(std::vector<VarStatus> wanted) {
   for (int j = 0; j < total(); ++j)
     if (pos[static_cast<std::size_t>(j)] < 0) place_nonbasic(j);
   dse.assign(static_cast<std::size_t>(m), 1.0);
-  if (static_cast<int>(cand.size()) != m || new_head != cand) {
+  const bool unrepaired = static_cast<int>(cand.size()) == m && new_head == cand;
+  // head = cand in increasing variable order: the i-th weight is position i's.
+  if (unrepaired && weights && weights->size() <= dse.size())
+    for (std::size_t i = 0; i < weights->size(); ++i) dse[i] = std::max(static_cast<double>((*weights)[i]), 1e-6);
+  if (!unrepaired) {
     ++factorizations;
     cols.clear();
     for (int i = 0; i < m; ++i) cols.push_back(column(head[static_cast<std::size_t>(i)]));

@@ -99,7 +99,10 @@ class SimplexState {
   /// Installs the basis given by `wanted` (one status per variable; missing
   /// entries are basic), factorises it and, when it has the wrong size or is
   /// singular, keeps an independent subset completed with slacks.
-  bool install_basis(std::vector<VarStatus> wanted);
+  /// `weights` (optional): dual steepest-edge weights of the wanted basic
+  /// variables in increasing variable order (at most m); used when the basis
+  /// is installed unrepaired, the rest (and a repaired basis) get 1.
+  bool install_basis(std::vector<VarStatus> wanted, const std::vector<float>* weights = nullptr);
   /// x_B = B^-1 (-N x_N).
   void compute_primal();
   /// d = work_cost - [A -I]^T y with y = B^-T work_cost_B.

@@ -40,9 +40,14 @@ enum class VarStatus : std::uint8_t {
 
 /// A basis: one status per column and per row (the row's slack). A basis with
 /// fewer rows than the model is completed with basic slacks (rows added since).
+/// `weights`, when not empty, are the dual steepest-edge weights of the basic
+/// variables in increasing variable order (columns, then slacks): set_basis()
+/// restores them when it installs the basis unchanged, so that a node's dual
+/// simplex prices as well as its parent's did; the added rows' slacks get 1.
 struct LpBasis {
   std::vector<VarStatus> cols;
   std::vector<VarStatus> rows;
+  std::vector<float> weights;
 };
 
 enum class FactorKind {
