@@ -39,6 +39,7 @@ target_link_libraries(exsched_mip_reference PUBLIC exsched_lp
 add_library(exsched_mip STATIC
   ${CMAKE_CURRENT_SOURCE_DIR}/bnb/branching.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/bnb/branch_and_bound.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/bnb/gomory.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/models/gap_model.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/models/gap_cuts.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/models/gap_rewards.cpp

@@ -241,6 +241,39 @@ TEST(GapBackends, RowsDroppedAtTheRootKeepTheOptimum) {
   EXPECT_GE(dropped_runs, 10);
 }
 
+// Gomory mixed-integer cuts (off by default) cut off no integer optimum: with
+// them at the root, mip still reaches the brute-force optimum, on both
+// start-time models.
+TEST(GapBackends, GomoryCutsKeepTheOptimum) {
+  int with_cuts = 0;
+  for (int k = 0; k < 40; ++k) {
+    GapShape g;
+    g.visits = 8 + k % 6;
+    g.mutex = k % 3 == 0;
+    g.windows = k % 4 != 1;
+    g.traversals = false;
+    g.integer_rewards = k % 2 == 0;
+    g.same_end = k % 5 != 0;
+    g.budget = 90.0 + 5.0 * (k % 8);
+    const Problem p = random_gap(61'000 + static_cast<std::uint64_t>(k), g);
+    SCOPED_TRACE(p.name);
+    const double oracle = brute_force_optimum(p);
+    ASSERT_GE(oracle, 0.0);
+    for (const char* f : {"big-m", "time-flow"}) {
+      SolveOptions o;
+      o.params["formulation"] = f;
+      o.params["primal-start"] = "none";  // no incumbent: the root LP is fractional more often
+      o.params["gomory-cuts"] = "50";
+      const Result r = make_gap_solver("mip")->solve(p, o);
+      ASSERT_EQ(r.status, Status::optimal) << f << ": " << r.message;
+      expect_valid(p, r);
+      EXPECT_NEAR(r.objective.at(0), oracle, 1e-6) << f;
+      with_cuts += r.stats.at("gomory_cuts") > 0.0;
+    }
+  }
+  EXPECT_GE(with_cuts, 20);
+}
+
 // validate() rejects such a gap, so a pipeline never makes one; the backends
 // still answer it with a proof rather than a crash or a bogus schedule.
 TEST(GapBackends, GapTooShortToReachTheEndIsInfeasible) {

@@ -11,6 +11,7 @@
 #include <queue>
 
 #include "bnb/branching.hpp"
+#include "bnb/gomory.hpp"
 
 namespace exsched::mip {
 
@@ -123,7 +124,9 @@ class Search {
   // Solves the LP of the current bounds; false when the node is done
   // (infeasible or pruned); sets stop_ on limits.
   bool solve_lp(double& obj);
-  bool cut_loop(int rounds, double& obj, bool root);
+  bool cut_loop(int rounds, double& obj, bool root, bool gomory);
+  // Rows added since row `first` whose slack is basic (inactive cuts) are removed.
+  void remove_inactive_rows(int first);
   void log_progress(bool force);
 
   const MipModel& model_;
@@ -396,17 +399,28 @@ bool Search::solve_lp(double& obj) {
 }
 
 // Separation rounds at the current node. Returns false when the node is done.
-bool Search::cut_loop(int rounds, double& obj, bool root) {
+bool Search::cut_loop(int rounds, double& obj, bool root, bool with_gomory) {
   int stalls = 0;
   for (int round = 0;; ++round) {
     const std::vector<double> x(lp_.x().begin(), lp_.x().end());
     const bool frac = is_fractional(model_, x, opt_.integrality_tol);
-    if (seps_.empty() || (frac && round >= rounds)) return true;
+    const bool gomory = with_gomory && frac && opt_.gomory_cuts > 0;
+    if ((seps_.empty() && !gomory) || (frac && round >= rounds)) return true;
     cuts_.clear();
     for (CutSeparator* s : seps_) s->separate(x, cuts_);
+    const std::size_t model_cuts = cuts_.size();
+    if (gomory) {
+      detail::GomoryOptions g;
+      g.max_cuts = opt_.gomory_cuts;
+      detail::gomory_cuts(model_, lp_, g, cuts_);
+    }
     std::vector<LpSolver::Row> rows;
-    for (const Cut& c : cuts_)
-      if (c.violation(x) > 1e-6) rows.push_back({c.lb, c.ub, c.entries});
+    for (std::size_t k = 0; k < cuts_.size(); ++k) {
+      const Cut& c = cuts_[k];
+      if (c.violation(x) <= 1e-6) continue;
+      rows.push_back({c.lb, c.ub, c.entries});
+      if (k >= model_cuts) ++stats_->gomory_cuts;
+    }
     lp_.add_rows(rows);
     const int added = static_cast<int>(rows.size());
     if (added == 0) return true;
@@ -420,6 +434,14 @@ bool Search::cut_loop(int rounds, double& obj, bool root) {
       stalls = 0;
     }
   }
+}
+
+void Search::remove_inactive_rows(int first) {
+  const LpBasis b = lp_.basis();
+  std::vector<int> inactive;
+  for (int i = first; i < lp_.num_rows(); ++i)
+    if (b.rows[static_cast<std::size_t>(i)] == VarStatus::basic) inactive.push_back(i);
+  if (!inactive.empty()) lp_.remove_rows(inactive);
 }
 
 void Search::log_progress(bool force) {
@@ -486,7 +508,7 @@ MipResult Search::run(const std::optional<std::vector<double>>& start, BnbStats&
     if (alive) {
       const bool root = cur->depth == 0;
       const int rounds = root ? opt_.root_cut_rounds : cur->depth <= opt_.node_cut_depth ? opt_.node_cut_rounds : 0;
-      alive = cut_loop(rounds, obj, root);
+      alive = cut_loop(rounds, obj, root, /*gomory=*/root);
       if (stop_) break;
       if (root) {
         stats.root_bound = alive ? obj : (has_inc_ ? inc_obj_ : kInf);
@@ -497,12 +519,9 @@ MipResult Search::run(const std::optional<std::vector<double>>& start, BnbStats&
         // here, and the re-solve of the smaller LP would be wasted.
         if (alive && !prunable(obj) && is_fractional(model_, std::vector<double>(lp_.x().begin(), lp_.x().end()),
                                                      opt_.integrality_tol)) {
-          const LpBasis b = lp_.basis();
-          std::vector<int> inactive;
-          for (int i = model_.lp.num_rows(); i < lp_.num_rows(); ++i)
-            if (b.rows[static_cast<std::size_t>(i)] == VarStatus::basic) inactive.push_back(i);
-          if (!inactive.empty()) {
-            lp_.remove_rows(inactive);
+          const int before = lp_.num_rows();
+          remove_inactive_rows(model_.lp.num_rows());
+          if (lp_.num_rows() != before) {
             alive = solve_lp(obj);
             if (stop_) break;
           }

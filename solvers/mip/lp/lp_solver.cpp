@@ -417,6 +417,20 @@ LpStatus LpSolver::solve(double time_limit_s) {
   return im.status;
 }
 
+bool LpSolver::tableau_row(int j, std::vector<double>& row) const {
+  const auto& s = impl_->s;
+  if (j < 0 || j >= s.n || s.need_refactor) return false;
+  const int p = s.pos[static_cast<std::size_t>(j)];
+  if (p < 0) return false;
+  std::vector<double> rho(static_cast<std::size_t>(s.m), 0.0);
+  rho[static_cast<std::size_t>(p)] = 1.0;
+  s.factor.btran(rho);
+  row.assign(static_cast<std::size_t>(s.total()), 0.0);
+  for (int v = 0; v < s.total(); ++v)
+    if (s.pos[static_cast<std::size_t>(v)] < 0) row[static_cast<std::size_t>(v)] = s.dot_column(v, rho);
+  return true;
+}
+
 LpStatus LpSolver::status() const { return impl_->status; }
 void LpSolver::set_iteration_limit(std::int64_t limit) { impl_->call_iteration_limit = limit; }
 double LpSolver::objective() const { return impl_->objective; }

@@ -10,7 +10,8 @@
 //  - Children are warm-started from the parent's optimal basis.
 //  - Cuts: model-specific separators, called on every fractional LP solution
 //    at the root (many rounds) and in the tree (few rounds), and on every
-//    integral one (so a separator can also enforce constraints lazily).
+//    integral one (so a separator can also enforce constraints lazily);
+//    Gomory mixed-integer cuts from the optimal tableau in the root rounds.
 //  - A primal start (SolveOptions::incumbent or a fast heuristic) and a
 //    model-specific rounding heuristic give incumbents.
 //  - Limits: time, nodes, relative gap; a stopped run returns its incumbent
@@ -66,6 +67,7 @@ struct BnbOptions {
   int root_cut_rounds = 40;         // separation rounds at the root
   int node_cut_rounds = 1;          // separation rounds in tree nodes
   int node_cut_depth = 3;           // separate in nodes up to this depth (and integral points always)
+  int gomory_cuts = 0;              // Gomory mixed-integer cuts per root round, from the tableau (0: off)
   int heuristic_frequency = 20;     // run the primal heuristic every this many nodes (and at the root)
   bool plunge = true;               // depth-first plunging
   bool reduced_cost_fixing = true;  // fix columns whose reduced cost exceeds the gap
@@ -85,6 +87,7 @@ struct BnbStats {
   std::int64_t nodes = 0;
   std::int64_t lp_iterations = 0;
   std::int64_t cuts = 0;
+  std::int64_t gomory_cuts = 0;     // of those, Gomory mixed-integer cuts (root)
   std::int64_t improvements = 0;
   int max_depth = 0;
   std::int64_t fixed_at_root = 0;   // columns fixed for good by reduced costs at the root

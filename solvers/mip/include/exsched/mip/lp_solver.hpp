@@ -127,6 +127,13 @@ class LpSolver {
   std::span<const double> row_activity() const;  // A x
   std::span<const double> duals() const;         // y: reduced cost d = c - A^T y
   std::span<const double> reduced_costs() const;
+  /// Row of the simplex tableau of basic column j: fills `row` (size
+  /// num_cols + num_rows, indexed like the variables: columns, then row
+  /// slacks r = A x) with alpha_v = e_p' B^-1 a_v for every nonbasic v and 0
+  /// for the basic ones, so that x_j + sum_v alpha_v z_v = 0 in the form
+  /// [A -I] (x, r) = 0. False (row untouched) when j is not basic or the
+  /// factorisation is not current (call after a solve()).
+  bool tableau_row(int j, std::vector<double>& row) const;
   /// Simplex iterations of the last solve() and in total.
   std::int64_t last_iterations() const;
   /// Of those, the primal simplex's (cleanup after the perturbation, unboundedness).
