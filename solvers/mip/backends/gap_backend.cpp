@@ -89,6 +89,10 @@ class MipGapSolver final : public Solver {
                                      "weights: one FTRAN less per iteration, usually more iterations)",
                                      {"dse", "devex"}));
       o.push_back({"lp-perturb", T::boolean, "true", "random cost perturbation in every LP solve (against dual degeneracy)"});
+      o.push_back({"lp-primal-tol", T::real, "1e-6",
+                   "primal feasibility tolerance of the LPs (a basic variable counts as infeasible beyond it; "
+                   "incumbents are accepted within max(1e-6, twice it))",
+                   1e-9, 1e-4});
       o.push_back({"drop-implied-rows", T::boolean, "true",
                    "after the root's reduced-cost fixing, drop the rows its bounds imply (and turn rows left with one "
                    "unfixed column into bounds) for the rest of the tree"});
@@ -149,6 +153,7 @@ Result MipGapSolver::solve(const Problem& p, const SolveOptions& opt) {
       else if (f == "sparse") bnb.lp.factor = mip::FactorKind::sparse;
       bnb.lp.devex_pricing = param_text(specs, opt.params, "pricing") == "devex";
       bnb.lp.perturb = param_bool(specs, opt.params, "lp-perturb");
+      bnb.lp.primal_tol = param_real(specs, opt.params, "lp-primal-tol");
       bnb.drop_implied_rows = param_bool(specs, opt.params, "drop-implied-rows");
       bnb.drop_implied_rows_share = param_real(specs, opt.params, "drop-rows-share");
     }

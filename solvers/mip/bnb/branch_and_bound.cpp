@@ -152,7 +152,9 @@ class Search {
 };
 
 bool Search::try_incumbent(std::vector<double> x) {
-  if (!is_mip_feasible(model_, x, opt_.feasibility_tol, opt_.integrality_tol)) return false;
+  // An integral LP solution is feasible within lp.primal_tol: never reject it for round-off.
+  const double tol = std::max(opt_.feasibility_tol, 2.0 * opt_.lp.primal_tol);
+  if (!is_mip_feasible(model_, x, tol, opt_.integrality_tol)) return false;
   for (std::size_t j = 0; j < x.size(); ++j)
     if (model_.integer[j]) x[j] = std::round(x[j]);
   // Lazily enforced constraints: a separator must accept the point.
@@ -160,7 +162,7 @@ bool Search::try_incumbent(std::vector<double> x) {
     cuts_.clear();
     s->separate(x, cuts_);
     for (const Cut& c : cuts_)
-      if (c.violation(x) > opt_.feasibility_tol) return false;
+      if (c.violation(x) > tol) return false;
   }
   const double obj = model_.lp.objective(x);
   if (has_inc_ && obj >= inc_obj_ - 1e-9) return false;

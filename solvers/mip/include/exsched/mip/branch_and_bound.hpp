@@ -62,7 +62,7 @@ struct BnbOptions {
   std::int64_t node_limit = -1;     // -1 none
   double relative_gap = 1e-9;       // stop when (incumbent - bound) <= gap * max(1, |incumbent|)
   double integrality_tol = 1e-6;    // |x - round(x)| below this is integral
-  double feasibility_tol = 1e-6;    // row/bound violation accepted for an incumbent
+  double feasibility_tol = 1e-6;    // row/bound violation accepted for an incumbent (at least twice lp.primal_tol is used)
   int reliability = 4;              // pseudocost observations per direction before trusting them
   int root_cut_rounds = 40;         // separation rounds at the root
   int node_cut_rounds = 1;          // separation rounds in tree nodes
@@ -77,7 +77,12 @@ struct BnbOptions {
   int strong_branching_iterations = 25; // dual iterations per trial
   int strong_branching_depth = 10;      // only in nodes up to this depth
   std::uint64_t seed = 1;           // LP perturbation
-  LpOptions lp;                     // LP tolerances and factorisation
+  // LP tolerances and factorisation. The primal tolerance is 1e-6 (the LP
+  // layer's default is 1e-7): on the OPTW time-flow models about a quarter
+  // of the dual iterations at 1e-7 only removed infeasibilities between
+  // 1e-7 and 1e-6 (round-off on times of order 1e3), and 1e-6 is the
+  // feasibility tolerance of CPLEX and Gurobi. docs/mip.md has the figures.
+  LpOptions lp{.primal_tol = 1e-6};
   /// Progress sink, called at most once per `log_interval_s` with one line.
   std::function<void(const std::string&)> progress;
   double log_interval_s = 1.0;
