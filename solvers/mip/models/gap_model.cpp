@@ -317,8 +317,11 @@ bool GapModel::separations_obey_triangle() const {
 double GapModel::time_flow_latest(const Arc& a) const {
   const Node& u = nodes_[static_cast<std::size_t>(a.from)];
   // Leaving for the end: also in time to get there (l_i may allow a later
-  // start only through a shortcut visit).
-  return a.to == kEnd ? std::min(u.l, p_->robots[0].t_end - separation(a.from, kEnd)) : u.l;
+  // start only through a shortcut visit). Leaving for visit j: in time to
+  // start j by its latest start l_j (l_i is the latest over all of i's
+  // successors, so this is tighter per arc).
+  if (a.to == kEnd) return std::min(u.l, p_->robots[0].t_end - separation(a.from, kEnd));
+  return std::min(u.l, nodes_[static_cast<std::size_t>(a.to)].l - separation(a.from, a.to));
 }
 
 void GapModel::add_time_flow_rows() {
