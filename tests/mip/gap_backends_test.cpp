@@ -209,6 +209,25 @@ TEST(GapBackends, OptimumEqualsBruteForceWithShortcutTraversals) {
   EXPECT_GE(with_shortcut, 40);
 }
 
+// mip with `params` on both start-time models (big-M, time-flow): optimal,
+// checker-valid and equal to `oracle`. Returns in how many of the two runs
+// the statistic `stat` was positive (the feature under test acted).
+int expect_mip_reaches(const Problem& p, double oracle, const Params& params, const char* stat) {
+  int acted = 0;
+  for (const char* f : {"big-m", "time-flow"}) {
+    SolveOptions o;
+    o.params = params;
+    o.params["formulation"] = f;
+    const Result r = make_gap_solver("mip")->solve(p, o);
+    EXPECT_EQ(r.status, Status::optimal) << f << ": " << r.message;
+    if (r.status != Status::optimal) continue;
+    expect_valid(p, r);
+    EXPECT_NEAR(r.objective.at(0), oracle, 1e-6) << f;
+    acted += r.stats.at(stat) > 0.0;
+  }
+  return acted;
+}
+
 // After the root's reduced-cost fixing, the rows its bounds imply leave the
 // LP for the whole tree (and rows left with one unfixed column become its
 // bounds). The optimum stays the brute-force one, in both formulations with
@@ -226,17 +245,10 @@ TEST(GapBackends, RowsDroppedAtTheRootKeepTheOptimum) {
     SCOPED_TRACE(p.name);
     const double oracle = brute_force_optimum(p);
     ASSERT_GE(oracle, 0.0);
-    for (const char* f : {"big-m", "time-flow"}) {
-      SolveOptions o;
-      o.params["formulation"] = f;
-      o.params["primal-start"] = "none";  // the root's rounding heuristic: a tree is left to fix columns in
-      o.params["drop-rows-share"] = "0";  // drop whatever the bounds imply, however little
-      const Result r = make_gap_solver("mip")->solve(p, o);
-      ASSERT_EQ(r.status, Status::optimal) << f << ": " << r.message;
-      expect_valid(p, r);
-      EXPECT_NEAR(r.objective.at(0), oracle, 1e-6) << f;
-      dropped_runs += r.stats.at("rows_dropped_at_root") > 0.0;
-    }
+    // No start: the root's rounding heuristic leaves a tree to fix columns
+    // in; drop whatever the bounds imply, however little.
+    dropped_runs += expect_mip_reaches(p, oracle, {{"primal-start", "none"}, {"drop-rows-share", "0"}},
+                                       "rows_dropped_at_root");
   }
   EXPECT_GE(dropped_runs, 10);
 }
@@ -259,17 +271,8 @@ TEST(GapBackends, GomoryCutsKeepTheOptimum) {
     SCOPED_TRACE(p.name);
     const double oracle = brute_force_optimum(p);
     ASSERT_GE(oracle, 0.0);
-    for (const char* f : {"big-m", "time-flow"}) {
-      SolveOptions o;
-      o.params["formulation"] = f;
-      o.params["primal-start"] = "none";  // no incumbent: the root LP is fractional more often
-      o.params["gomory-cuts"] = "50";
-      const Result r = make_gap_solver("mip")->solve(p, o);
-      ASSERT_EQ(r.status, Status::optimal) << f << ": " << r.message;
-      expect_valid(p, r);
-      EXPECT_NEAR(r.objective.at(0), oracle, 1e-6) << f;
-      with_cuts += r.stats.at("gomory_cuts") > 0.0;
-    }
+    // No incumbent: the root LP is fractional more often.
+    with_cuts += expect_mip_reaches(p, oracle, {{"primal-start", "none"}, {"gomory-cuts", "50"}}, "gomory_cuts");
   }
   EXPECT_GE(with_cuts, 20);
 }

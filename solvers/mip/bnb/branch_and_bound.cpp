@@ -125,8 +125,9 @@ class Search {
   // (infeasible or pruned); sets stop_ on limits.
   bool solve_lp(double& obj);
   bool cut_loop(int rounds, double& obj, bool root, bool gomory);
-  // Rows added since row `first` whose slack is basic (inactive cuts) are removed.
-  void remove_inactive_rows(int first);
+  // Rows added since row `first` whose slack is basic (inactive cuts) are
+  // removed. Returns how many.
+  int remove_inactive_rows(int first);
   void log_progress(bool force);
 
   const MipModel& model_;
@@ -438,12 +439,13 @@ bool Search::cut_loop(int rounds, double& obj, bool root, bool with_gomory) {
   }
 }
 
-void Search::remove_inactive_rows(int first) {
+int Search::remove_inactive_rows(int first) {
   const LpBasis b = lp_.basis();
   std::vector<int> inactive;
   for (int i = first; i < lp_.num_rows(); ++i)
     if (b.rows[static_cast<std::size_t>(i)] == VarStatus::basic) inactive.push_back(i);
   if (!inactive.empty()) lp_.remove_rows(inactive);
+  return static_cast<int>(inactive.size());
 }
 
 void Search::log_progress(bool force) {
@@ -521,9 +523,7 @@ MipResult Search::run(const std::optional<std::vector<double>>& start, BnbStats&
         // here, and the re-solve of the smaller LP would be wasted.
         if (alive && !prunable(obj) && is_fractional(model_, std::vector<double>(lp_.x().begin(), lp_.x().end()),
                                                      opt_.integrality_tol)) {
-          const int before = lp_.num_rows();
-          remove_inactive_rows(model_.lp.num_rows());
-          if (lp_.num_rows() != before) {
+          if (remove_inactive_rows(model_.lp.num_rows()) > 0) {
             alive = solve_lp(obj);
             if (stop_) break;
           }

@@ -24,9 +24,6 @@ struct HeapKey {
   int cand;  // index into the candidates
 };
 
-// Smallest steepest-edge weight kept (the true weights are >= 1 for slack
-// rows and stay well away from 0; this only guards round-off).
-constexpr double kMinWeight = 1e-6;
 // Relative mismatch between the pivot computed from the row (btran) and from
 // the column (ftran) above which the factorisation is refreshed.
 constexpr double kPivotMismatch = 1e-7;
@@ -260,10 +257,10 @@ void update_edge_weights(SimplexState& s, std::size_t ru, const std::vector<doub
     for (std::size_t i = 0; i < m; ++i) {
       if (i == ru || alpha[i] == 0.0) continue;
       const double ratio = alpha[i] / aq;
-      s.dse[i] = std::max(s.dse[i] - 2.0 * ratio * tau[i] + ratio * ratio * wr, kMinWeight);
+      s.dse[i] = std::max(s.dse[i] - 2.0 * ratio * tau[i] + ratio * ratio * wr, kMinEdgeWeight);
     }
   }
-  s.dse[ru] = std::max(wr / (aq * aq), kMinWeight);
+  s.dse[ru] = std::max(wr / (aq * aq), kMinEdgeWeight);
 }
 
 }  // namespace exsched::mip::detail

@@ -342,10 +342,7 @@ void LpSolver::remove_rows(std::vector<int> rows) {
   kept.set_offset(s.model.offset());
   // The weights of the basic variables that stay, in the new variable order
   // (columns keep their indices, kept slacks keep their order).
-  std::vector<float> weights;
-  for (int j = 0; j < s.total(); ++j)
-    if (const int p = s.pos[static_cast<std::size_t>(j)]; p >= 0 && !(j >= s.n && drop[static_cast<std::size_t>(j - s.n)]))
-      weights.push_back(static_cast<float>(s.dse[static_cast<std::size_t>(p)]));
+  const std::vector<float> weights = s.basic_weights(&drop);
   std::vector<VarStatus> st(s.status.begin(), s.status.begin() + s.n);
   std::vector<double> x(s.x.begin(), s.x.begin() + s.n);
   for (int i = 0; i < s.m; ++i) {
@@ -366,9 +363,7 @@ LpBasis LpSolver::basis() const {
   LpBasis b;
   b.cols.assign(s.status.begin(), s.status.begin() + s.n);
   b.rows.assign(s.status.begin() + s.n, s.status.end());
-  b.weights.reserve(static_cast<std::size_t>(s.m));
-  for (int j = 0; j < s.total(); ++j)
-    if (const int p = s.pos[static_cast<std::size_t>(j)]; p >= 0) b.weights.push_back(static_cast<float>(s.dse[static_cast<std::size_t>(p)]));
+  b.weights = s.basic_weights();
   return b;
 }
 

@@ -199,7 +199,7 @@ bool SimplexState::install_basis(std::vector<VarStatus> wanted, const std::vecto
   const bool unrepaired = static_cast<int>(cand.size()) == m && new_head == cand;
   // head = cand in increasing variable order: the i-th weight is position i's.
   if (unrepaired && weights && weights->size() <= dse.size())
-    for (std::size_t i = 0; i < weights->size(); ++i) dse[i] = std::max(static_cast<double>((*weights)[i]), 1e-6);
+    for (std::size_t i = 0; i < weights->size(); ++i) dse[i] = std::max(static_cast<double>((*weights)[i]), kMinEdgeWeight);
   if (!unrepaired) {
     ++factorizations;
     cols.clear();
@@ -208,6 +208,17 @@ bool SimplexState::install_basis(std::vector<VarStatus> wanted, const std::vecto
   }
   need_refactor = false;
   return true;
+}
+
+std::vector<float> SimplexState::basic_weights(const std::vector<char>* dropped) const {
+  std::vector<float> w;
+  w.reserve(static_cast<std::size_t>(m));
+  for (int j = 0; j < total(); ++j) {
+    const int p = pos[static_cast<std::size_t>(j)];
+    if (p < 0 || (dropped && j >= n && (*dropped)[static_cast<std::size_t>(j - n)])) continue;
+    w.push_back(static_cast<float>(dse[static_cast<std::size_t>(p)]));
+  }
+  return w;
 }
 
 void SimplexState::compute_primal() {

@@ -27,6 +27,10 @@ inline VarStatus nearest_bound_status(double x, double lb, double ub) {
   return upper ? VarStatus::at_upper : VarStatus::at_lower;
 }
 
+/// Smallest dual steepest-edge weight kept (the true weights are >= 1 for
+/// slack rows and stay well away from 0; this only guards round-off).
+inline constexpr double kMinEdgeWeight = 1e-6;
+
 /// How a simplex run (one phase) ended.
 enum class RunResult { done, infeasible, unbounded, iteration_limit, time_limit, numerical };
 
@@ -103,6 +107,10 @@ class SimplexState {
   /// variables in increasing variable order (at most m); used when the basis
   /// is installed unrepaired, the rest (and a repaired basis) get 1.
   bool install_basis(std::vector<VarStatus> wanted, const std::vector<float>* weights = nullptr);
+  /// The weights of the basic variables in increasing variable order (the
+  /// order install_basis() reads them in), leaving out the slacks of the rows
+  /// flagged in `dropped` (size m) when given.
+  std::vector<float> basic_weights(const std::vector<char>* dropped = nullptr) const;
   /// x_B = B^-1 (-N x_N).
   void compute_primal();
   /// d = work_cost - [A -I]^T y with y = B^-T work_cost_B.
