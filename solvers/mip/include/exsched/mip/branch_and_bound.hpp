@@ -78,9 +78,9 @@ struct BnbOptions {
   int strong_branching_depth = 10;      // only in nodes up to this depth
   std::uint64_t seed = 1;           // LP perturbation
   // LP tolerances and factorisation. The primal tolerance is 1e-6 (the LP
-  // layer's default is 1e-7): on the OPTW time-flow models about a quarter
-  // of the dual iterations at 1e-7 only removed infeasibilities between
-  // 1e-7 and 1e-6 (round-off on times of order 1e3), and 1e-6 is the
+  // layer's default is 1e-7): on the OPTW time-flow models many dual
+  // iterations at 1e-7 only removed infeasibilities between 1e-7 and 1e-6
+  // (round-off on times of order 1e3), and 1e-6 is the
   // feasibility tolerance of CPLEX and Gurobi. docs/mip.md has the figures.
   LpOptions lp{.primal_tol = 1e-6};
   /// Progress sink, called at most once per `log_interval_s` with one line.
