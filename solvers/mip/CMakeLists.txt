@@ -40,6 +40,7 @@ add_library(exsched_mip STATIC
   ${CMAKE_CURRENT_SOURCE_DIR}/bnb/branching.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/bnb/branch_and_bound.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/bnb/gomory.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/bnb/mir.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/models/gap_model.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/models/gap_cuts.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/models/gap_rewards.cpp

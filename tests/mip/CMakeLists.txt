@@ -17,8 +17,10 @@ mip_add_test(mip_backends_test
   ${CMAKE_CURRENT_SOURCE_DIR}/gap_backends_test.cpp)
 mip_add_test(mip_models_test
   ${CMAKE_CURRENT_SOURCE_DIR}/request_model_test.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/mps_test.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/mps_test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/mir_test.cpp)
 target_link_libraries(mip_models_test PRIVATE ${EXSCHED_GLPK_LIB} PkgConfig::EXSCHED_CBC)
+target_include_directories(mip_models_test PRIVATE ${CMAKE_SOURCE_DIR}/solvers/mip)
 # Needs ../shared/instances (skips with a message otherwise).
 mip_add_test(mip_optw_test
   ${CMAKE_CURRENT_SOURCE_DIR}/optw_files_test.cpp)

@@ -253,10 +253,12 @@ TEST(GapBackends, RowsDroppedAtTheRootKeepTheOptimum) {
   EXPECT_GE(dropped_runs, 10);
 }
 
-// Gomory mixed-integer cuts (off by default) cut off no integer optimum: with
-// them at the root, mip still reaches the brute-force optimum, on both
-// start-time models.
-TEST(GapBackends, GomoryCutsKeepTheOptimum) {
+// A generic cut family (Gomory, c-MIR) at the root, on 40 gaps of 8-13
+// visits (windows on three in four, mutexes on one in three) without a
+// primal start, so that the root LP is fractional more often: mip reaches
+// the brute-force optimum on both start-time models. Returns the runs in
+// which the family made cuts (stat `stat`).
+int generic_cuts_keep_the_optimum(std::uint64_t seed_base, const Params& params, const char* stat) {
   int with_cuts = 0;
   for (int k = 0; k < 40; ++k) {
     GapShape g;
@@ -267,14 +269,27 @@ TEST(GapBackends, GomoryCutsKeepTheOptimum) {
     g.integer_rewards = k % 2 == 0;
     g.same_end = k % 5 != 0;
     g.budget = 90.0 + 5.0 * (k % 8);
-    const Problem p = random_gap(61'000 + static_cast<std::uint64_t>(k), g);
+    const Problem p = random_gap(seed_base + static_cast<std::uint64_t>(k), g);
     SCOPED_TRACE(p.name);
     const double oracle = brute_force_optimum(p);
-    ASSERT_GE(oracle, 0.0);
-    // No incumbent: the root LP is fractional more often.
-    with_cuts += expect_mip_reaches(p, oracle, {{"primal-start", "none"}, {"gomory-cuts", "50"}}, "gomory_cuts");
+    EXPECT_GE(oracle, 0.0);
+    if (oracle < 0.0) continue;
+    Params all = params;
+    all["primal-start"] = "none";
+    with_cuts += expect_mip_reaches(p, oracle, all, stat);
   }
-  EXPECT_GE(with_cuts, 20);
+  return with_cuts;
+}
+
+// Gomory mixed-integer cuts (off by default) cut off no integer optimum.
+TEST(GapBackends, GomoryCutsKeepTheOptimum) {
+  EXPECT_GE(generic_cuts_keep_the_optimum(61'000, {{"gomory-cuts", "50"}, {"mir-cuts", "0"}}, "gomory_cuts"), 20);
+}
+
+// Nor do c-MIR cuts (on by default), which also aggregate the cuts added
+// before them.
+TEST(GapBackends, MirCutsKeepTheOptimum) {
+  EXPECT_GE(generic_cuts_keep_the_optimum(62'000, {{"mir-cuts", "50"}}, "mir_cuts"), 20);
 }
 
 // validate() rejects such a gap, so a pipeline never makes one; the backends

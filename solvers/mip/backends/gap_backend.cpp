@@ -79,6 +79,9 @@ class MipGapSolver final : public Solver {
       o.push_back({"gomory-cuts", T::integer, "0",
                    "Gomory mixed-integer cuts per root separation round, from the optimal tableau (0: none; docs/mip.md "
                    "says why they are off by default)", 0, 100000});
+      o.push_back({"mir-cuts", T::integer, "50",
+                   "c-MIR cuts per root separation round, from aggregations of the LP's rows (the model's and the "
+                   "cuts so far) with the variable bounds of two-column rows (0: none)", 0, 100000});
       o.push_back({"plunge", T::boolean, "true", "depth-first plunging between best-bound picks"});
       o.push_back({"reliability", T::integer, "4", "observations before pseudocosts are trusted", 0, 1000});
       o.push_back({"strong-branching", T::integer, "0", "unreliable candidates tried per node (reliability branching; 0: most fractional)", 0, 1000});
@@ -145,6 +148,7 @@ Result MipGapSolver::solve(const Problem& p, const SolveOptions& opt) {
       bnb.node_cut_rounds = static_cast<int>(param_int(specs, opt.params, "node-cut-rounds"));
       bnb.node_cut_depth = static_cast<int>(param_int(specs, opt.params, "node-cut-depth"));
       bnb.gomory_cuts = static_cast<int>(param_int(specs, opt.params, "gomory-cuts"));
+      bnb.mir_cuts = static_cast<int>(param_int(specs, opt.params, "mir-cuts"));
       bnb.plunge = param_bool(specs, opt.params, "plunge");
       bnb.reliability = static_cast<int>(param_int(specs, opt.params, "reliability"));
       bnb.strong_branching_candidates = static_cast<int>(param_int(specs, opt.params, "strong-branching"));
@@ -228,6 +232,7 @@ Result MipGapSolver::solve(const Problem& p, const SolveOptions& opt) {
     out = mip::branch_and_bound(model.mip(), bnb, seps, rounding.get(), start, &bs);
     res.stats["cuts"] = static_cast<double>(bs.cuts);
     res.stats["gomory_cuts"] = static_cast<double>(bs.gomory_cuts);
+    res.stats["mir_cuts"] = static_cast<double>(bs.mir_cuts);
     res.stats["root_bound"] = -bs.root_bound;
     res.stats["root_time_s"] = bs.root_time_s;
     res.stats["max_depth"] = bs.max_depth;

@@ -12,6 +12,7 @@
 
 #include "bnb/branching.hpp"
 #include "bnb/gomory.hpp"
+#include "bnb/mir.hpp"
 
 namespace exsched::mip {
 
@@ -408,7 +409,8 @@ bool Search::cut_loop(int rounds, double& obj, bool root, bool with_gomory) {
     const std::vector<double> x(lp_.x().begin(), lp_.x().end());
     const bool frac = is_fractional(model_, x, opt_.integrality_tol);
     const bool gomory = with_gomory && frac && opt_.gomory_cuts > 0;
-    if ((seps_.empty() && !gomory) || (frac && round >= rounds)) return true;
+    const bool mir = with_gomory && frac && opt_.mir_cuts > 0;
+    if ((seps_.empty() && !gomory && !mir) || (frac && round >= rounds)) return true;
     cuts_.clear();
     for (CutSeparator* s : seps_) s->separate(x, cuts_);
     const std::size_t model_cuts = cuts_.size();
@@ -417,16 +419,27 @@ bool Search::cut_loop(int rounds, double& obj, bool root, bool with_gomory) {
       g.max_cuts = opt_.gomory_cuts;
       detail::gomory_cuts(model_, lp_, g, cuts_);
     }
+    const std::size_t gomory_end = cuts_.size();
+    if (mir) {
+      detail::MirOptions o;
+      o.max_cuts = opt_.mir_cuts;
+      detail::mir_cuts(model_, lp_.model(), x, o, cuts_);
+    }
     std::vector<LpSolver::Row> rows;
     for (std::size_t k = 0; k < cuts_.size(); ++k) {
       const Cut& c = cuts_[k];
       if (c.violation(x) <= 1e-6) continue;
       rows.push_back({c.lb, c.ub, c.entries});
-      if (k >= model_cuts) ++stats_->gomory_cuts;
+      if (k >= model_cuts && k < gomory_end) ++stats_->gomory_cuts;
+      if (k >= gomory_end) ++stats_->mir_cuts;
     }
-    lp_.add_rows(rows);
     const int added = static_cast<int>(rows.size());
     if (added == 0) return true;
+    // At the root, the cuts of earlier rounds that are no longer binding
+    // (basic slack) leave before the new ones come: the root LP stays the
+    // model's size plus the binding cuts (c-MIR rounds add many).
+    if (root && round > 0) remove_inactive_rows(model_.lp.num_rows());
+    lp_.add_rows(rows);
     stats_->cuts += added;
     const double before = obj;
     if (!solve_lp(obj)) return false;

@@ -13,6 +13,8 @@
 // coefficients and columns are integer, at an integer bound).
 #include "bnb/gomory.hpp"
 
+#include "bnb/cut_util.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -55,7 +57,7 @@ void gomory_cuts(const MipModel& model, const LpSolver& lp, const GomoryOptions&
         integral_row[static_cast<std::size_t>(i)] = 0;
         break;
       }
-  const int max_support = opt.max_support >= 0 ? opt.max_support : std::max(100, n / 2);
+  const CutLimits limits{opt.max_dynamism, opt.min_efficacy, opt.max_support >= 0 ? opt.max_support : std::max(100, n / 2)};
 
   std::vector<double> row, coef(static_cast<std::size_t>(n), 0.0);
   std::vector<int> touched;
@@ -127,48 +129,8 @@ void gomory_cuts(const MipModel& model, const LpSolver& lp, const GomoryOptions&
       }
     }
 
-    // Clean-up: fixed columns go to the right-hand side; coefficients tiny
-    // beside the largest are dropped, the right-hand side relaxed by their
-    // largest contribution over the bounds (no bound: no cut).
-    double maxabs = 0.0;
-    for (int c : touched) maxabs = std::max(maxabs, std::abs(coef[static_cast<std::size_t>(c)]));
-    if (!(maxabs > 0.0) || !std::isfinite(maxabs)) continue;
     Cut cut;
-    bool ok = true;
-    double minabs = kInf, norm2 = 0.0, activity = 0.0;
-    for (int c : touched) {
-      const auto k = static_cast<std::size_t>(c);
-      const double pi = coef[k];
-      if (pi == 0.0) continue;
-      const double l = M.col_lb(c), u = M.col_ub(c);
-      if (l == u) {
-        rhs -= pi * l;
-        continue;
-      }
-      if (std::abs(pi) < 1e-9 * maxabs) {
-        const double worst = pi > 0.0 ? u : l;  // pi x <= pi * worst
-        if (!std::isfinite(worst)) {
-          ok = false;
-          break;
-        }
-        rhs -= pi * worst;
-        continue;
-      }
-      cut.entries.push_back({c, pi});
-      minabs = std::min(minabs, std::abs(pi));
-      norm2 += pi * pi;
-      activity += pi * x[k];
-    }
-    const double violation = rhs - activity;
-    if (!ok || cut.entries.empty() || static_cast<int>(cut.entries.size()) > max_support) continue;
-    if (maxabs / minabs > opt.max_dynamism || !std::isfinite(rhs)) continue;
-    if (!(violation / std::sqrt(norm2) >= opt.min_efficacy)) continue;
-    // Scaled so that the largest coefficient is 1, with a hair of slack for round-off.
-    for (Entry& e : cut.entries) e.value /= maxabs;
-    rhs /= maxabs;
-    cut.lb = rhs - 1e-9 * std::max(1.0, std::abs(rhs));
-    cut.ub = kInf;
-    out.push_back(std::move(cut));
+    if (finish_cut(M, x, coef, touched, rhs, limits, cut) > 0.0) out.push_back(std::move(cut));
   }
 }
 

@@ -425,13 +425,10 @@ std::optional<std::vector<double>> GapModel::encode(const Schedule& s) const {
 std::optional<Schedule> GapModel::decode(const std::vector<double>& x) const {
   if (infeasible_) return std::nullopt;
   const Robot& r = p_->robots[0];
-  Schedule s;
-  s.routes.resize(1);
+  // The route: the arcs at 1 from the start.
   std::vector<char> seen(nodes_.size(), 0);
-  int at = kStart;
-  Time free_at = r.t_begin;
-  SiteId here = r.start;
-  for (std::size_t steps = 0; steps <= nodes_.size() + 1; ++steps) {
+  std::vector<int> route;
+  for (int at = kStart;;) {
     const auto& list = at >= 0 ? out_arcs_[static_cast<std::size_t>(at)] : start_arcs_;
     int next = kEnd;
     for (int id : list)
@@ -439,21 +436,42 @@ std::optional<Schedule> GapModel::decode(const std::vector<double>& x) const {
     if (next == kEnd) break;
     if (seen[static_cast<std::size_t>(next)]) return std::nullopt;
     seen[static_cast<std::size_t>(next)] = 1;
-    const Node& nd = nodes_[static_cast<std::size_t>(next)];
-    const Visit& v = p_->visit(nd.visit);
-    // The checker's own rule: start no earlier than the window and the arrival;
-    // a time-dependent reward starts at the solution's time when that is later.
-    Time start = std::max(v.window_open, free_at + p_->t(here, v.from));
-    if (start > v.window_close + kTimeEps) return std::nullopt;
-    if (!nd.segments.empty()) start = std::max(start, std::min(start_value(next, x), v.window_close));
-    s.routes[0].visits.push_back({nodes_[static_cast<std::size_t>(next)].visit, start});
-    free_at = start + v.duration;
-    here = v.to;
+    route.push_back(next);
     at = next;
   }
-  if (free_at + p_->t(here, r.end) > r.t_end + kTimeEps) return std::nullopt;
   for (std::size_t i = 0; i < nodes_.size(); ++i)
     if (!seen[i] && x[static_cast<std::size_t>(nodes_[i].y_col)] > 0.5) return std::nullopt;
+  // The latest start of each visit that still lets the rest of the route
+  // make its windows and the end (backward). A visit with a time-dependent
+  // reward starts at the solution's time when that is later than its
+  // earliest start, capped by this latest start: the LP satisfies its rows
+  // only within its tolerance, and a start 1e-7 late must not make the
+  // route miss the end.
+  std::vector<Time> latest(route.size());
+  Time next_latest = r.t_end;
+  SiteId next_site = r.end;
+  for (std::size_t q = route.size(); q-- > 0;) {
+    const Visit& v = p_->visit(nodes_[static_cast<std::size_t>(route[q])].visit);
+    latest[q] = std::min(v.window_close, next_latest - p_->t(v.to, next_site) - v.duration);
+    next_latest = latest[q];
+    next_site = v.from;
+  }
+  Schedule s;
+  s.routes.resize(1);
+  Time free_at = r.t_begin;
+  SiteId here = r.start;
+  for (std::size_t q = 0; q < route.size(); ++q) {
+    const Node& nd = nodes_[static_cast<std::size_t>(route[q])];
+    const Visit& v = p_->visit(nd.visit);
+    // The checker's own rule: start no earlier than the window and the arrival.
+    Time start = std::max(v.window_open, free_at + p_->t(here, v.from));
+    if (start > latest[q] + kTimeEps) return std::nullopt;
+    if (!nd.segments.empty()) start = std::max(start, std::min(start_value(route[q], x), latest[q]));
+    s.routes[0].visits.push_back({nd.visit, start});
+    free_at = start + v.duration;
+    here = v.to;
+  }
+  if (free_at + p_->t(here, r.end) > r.t_end + kTimeEps) return std::nullopt;
   return s;
 }
 

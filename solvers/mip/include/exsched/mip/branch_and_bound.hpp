@@ -68,6 +68,7 @@ struct BnbOptions {
   int node_cut_rounds = 1;          // separation rounds in tree nodes
   int node_cut_depth = 3;           // separate in nodes up to this depth (and integral points always)
   int gomory_cuts = 0;              // Gomory mixed-integer cuts per root round, from the tableau (0: off)
+  int mir_cuts = 50;                // c-MIR cuts per root round, from aggregations of the LP's rows (0: off)
   int heuristic_frequency = 20;     // run the primal heuristic every this many nodes (and at the root)
   bool plunge = true;               // depth-first plunging
   bool reduced_cost_fixing = true;  // fix columns whose reduced cost exceeds the gap
@@ -93,6 +94,7 @@ struct BnbStats {
   std::int64_t lp_iterations = 0;
   std::int64_t cuts = 0;
   std::int64_t gomory_cuts = 0;     // of those, Gomory mixed-integer cuts (root)
+  std::int64_t mir_cuts = 0;        // of those, c-MIR cuts (root)
   std::int64_t improvements = 0;
   int max_depth = 0;
   std::int64_t fixed_at_root = 0;   // columns fixed for good by reduced costs at the root
