@@ -397,7 +397,7 @@ int main(int argc, char** argv) {
   of->add_option("--time-limit", office_limit, "seconds per solve");
   of->add_option("--backends", office_backends, "comma-separated gap backends (NAME or NAME:KEY=VALUE:...), the first is the reference");
   of->add_option("--csv", office_csv);
-  of->add_option("--summary", office_md);
+  of->add_option("--summary", office_md, "the Markdown summary (default: the CSV's path with .md)");
   int max_visits = -1;
   of->add_option("--max-visits", max_visits, "skip gaps with more candidate tasks than this (-1: none; for profiling)");
   of->add_option("--primal-start", g_primal_start,
@@ -416,13 +416,19 @@ int main(int argc, char** argv) {
   op->add_option("--backends", backends, "comma-separated gap backends (NAME or NAME:KEY=VALUE:...)");
   op->add_option("--only", only, "comma-separated instance names (default: all of known.csv)");
   op->add_option("--csv", csv);
-  op->add_option("--summary", md);
+  op->add_option("--summary", md, "the Markdown summary (default: the CSV's path with .md)");
   op->add_option("--primal-start", g_primal_start,
                  "primal start of every backend whose spec does not set primal-start (default: the backends' own)");
   op->add_flag("--resume", resume, "skip the (instance, backend) rows already in the CSV");
   std::vector<std::string> optw_sets;
   op->add_option("--set", optw_sets, "KEY=VALUE for every backend that has option KEY and whose spec does not set it (repeatable)");
   CLI11_PARSE(app, argc, argv);
+  // A CSV written elsewhere does not overwrite the summary in results/.
+  auto beside = [](const std::string& csv_path) {
+    return std::filesystem::path(csv_path).replace_extension(".md").string();
+  };
+  if (of->count("--csv") && !of->count("--summary")) office_md = beside(office_csv);
+  if (op->count("--csv") && !op->count("--summary")) md = beside(csv);
   try {
     parse_common(*of ? office_sets : optw_sets);
     if (*of)

@@ -292,6 +292,15 @@ TEST(GapBackends, MirCutsKeepTheOptimum) {
   EXPECT_GE(generic_cuts_keep_the_optimum(62'000, {{"mir-cuts", "50"}}, "mir_cuts"), 20);
 }
 
+// The search options that change the tree but not the problem: visits
+// branched first, the tree's c-MIR rounds off, the rounding heuristic
+// without its ils polish. Each reaches the brute-force optimum.
+TEST(GapBackends, SearchOptionsKeepTheOptimum) {
+  const Params variants[] = {{{"visits-first", "true"}}, {{"mir-in-tree", "false"}}, {{"polish", "false"}}};
+  for (const Params& v : variants)
+    EXPECT_GE(generic_cuts_keep_the_optimum(63'000, v, "nodes"), 1) << v.begin()->first;
+}
+
 // validate() rejects such a gap, so a pipeline never makes one; the backends
 // still answer it with a proof rather than a crash or a bogus schedule.
 TEST(GapBackends, GapTooShortToReachTheEndIsInfeasible) {

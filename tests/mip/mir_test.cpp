@@ -105,7 +105,9 @@ TEST(MirCuts, EveryCutKeepsEveryIntegerPoint) {
     detail::MirOptions o;
     o.min_efficacy = 1e-6;
     std::vector<Cut> cuts;
-    detail::mir_cuts(m, lp.model(), x, o, cuts);
+    std::vector<double> lb, ub;
+    for (int j = 0; j < m.lp.num_cols(); ++j) lb.push_back(m.lp.col_lb(j)), ub.push_back(m.lp.col_ub(j));
+    detail::mir_cuts(m, lp.model(), lb, ub, x, o, cuts);
     for (const Cut& c : cuts) EXPECT_GT(c.violation(x), 0.0) << "seed " << seed;
     SCOPED_TRACE("seed " + std::to_string(seed));
     expect_valid(m, cuts);
@@ -119,7 +121,7 @@ TEST(MirCuts, EveryCutKeepsEveryIntegerPoint) {
     if (lp.solve() != LpStatus::optimal) continue;
     x.assign(lp.x().begin(), lp.x().end());
     std::vector<Cut> more;
-    detail::mir_cuts(m, lp.model(), x, o, more);
+    detail::mir_cuts(m, lp.model(), lb, ub, x, o, more);
     expect_valid(m, more);
     second_round += static_cast<int>(more.size());
   }

@@ -45,6 +45,44 @@ int reward_objective(const Problem& p) {
   return -1;
 }
 
+// The tree's primal heuristic: the model's LP rounding, then ils started from
+// the rounded route (a few milliseconds on a 100-visit OPTW file), so that
+// every call searches a different, LP-guided neighbourhood. Deterministic:
+// the k-th call runs ils with seed `seed + k`.
+class RoundAndPolish final : public mip::PrimalHeuristic {
+ public:
+  RoundAndPolish(const Problem& p, const mip::GapModel& model, long long idle, std::uint64_t seed, const Deadline& clock)
+      : p_(p), model_(model), rounding_(model.make_rounding_heuristic()), ils_(make_gap_solver("ils")), idle_(idle),
+        seed_(seed), clock_(clock) {}
+
+  std::optional<std::vector<double>> run(const std::vector<double>& lp_x) override {
+    std::optional<std::vector<double>> x = rounding_->run(lp_x);
+    if (!x) return x;
+    const std::optional<Schedule> rounded = model_.decode(*x);
+    if (!rounded || clock_.remaining_s() <= 0.0) return x;
+    SolveOptions sub;
+    sub.seed = seed_ + calls_++;
+    sub.log_level = LogLevel::quiet;
+    sub.incumbent = *rounded;
+    sub.time_limit_s = std::min(0.1, 0.01 * clock_.remaining_s());
+    sub.params["max_no_improve"] = std::to_string(idle_);
+    const Result h = ils_->solve(p_, sub);
+    if (has_schedule(h))
+      if (auto y = model_.encode(h.schedule); y && model_.reward_of(*y) > model_.reward_of(*x)) return y;
+    return x;
+  }
+
+ private:
+  const Problem& p_;
+  const mip::GapModel& model_;
+  std::unique_ptr<mip::PrimalHeuristic> rounding_;
+  std::unique_ptr<Solver> ils_;
+  long long idle_;
+  std::uint64_t seed_;
+  std::uint64_t calls_ = 1;
+  const Deadline& clock_;
+};
+
 class MipGapSolver final : public Solver {
  public:
   explicit MipGapSolver(Engine e) : engine_(e), specs_(options()) {}
@@ -84,6 +122,14 @@ class MipGapSolver final : public Solver {
                    "cuts so far) with the variable bounds of two-column rows (0: none)", 0, 100000});
       o.push_back({"plunge", T::boolean, "true", "depth-first plunging between best-bound picks"});
       o.push_back({"reliability", T::integer, "4", "observations before pseudocosts are trusted", 0, 1000});
+      o.push_back({"mir-in-tree", T::boolean, "true",
+                   "c-MIR rounds also in the tree nodes that separate (node-cut-depth), from the root's bounds"});
+      o.push_back({"polish", T::boolean, "true",
+                   "the tree's primal heuristic runs ils (primal-start-idle idle iterations, at most 0.1 s) from the "
+                   "route it rounds from the LP; false: the rounding alone"});
+      o.push_back({"visits-first", T::boolean, "false",
+                   "branch on the fractional visit (and reward piece) variables before any arc variable; false: "
+                   "all alike, by fractionality and pseudocosts"});
       o.push_back({"strong-branching", T::integer, "0", "unreliable candidates tried per node (reliability branching; 0: most fractional)", 0, 1000});
       o.push_back(OptionSpec::one_of("factor", "auto", "basis LU: auto, dense (Eigen) or sparse (KLU)",
                                      {"auto", "dense", "sparse"}));
@@ -131,6 +177,7 @@ Result MipGapSolver::solve(const Problem& p, const SolveOptions& opt) {
   long long start_idle = 20;
   mip::BnbOptions bnb;
   bool cuts = true;
+  bool polish = true;
   mip::GapFormulation formulation = mip::GapFormulation::big_m;
   try {
     validate_params(name(), specs, opt.params);
@@ -149,8 +196,11 @@ Result MipGapSolver::solve(const Problem& p, const SolveOptions& opt) {
       bnb.node_cut_depth = static_cast<int>(param_int(specs, opt.params, "node-cut-depth"));
       bnb.gomory_cuts = static_cast<int>(param_int(specs, opt.params, "gomory-cuts"));
       bnb.mir_cuts = static_cast<int>(param_int(specs, opt.params, "mir-cuts"));
+      bnb.mir_in_tree = param_bool(specs, opt.params, "mir-in-tree");
       bnb.plunge = param_bool(specs, opt.params, "plunge");
       bnb.reliability = static_cast<int>(param_int(specs, opt.params, "reliability"));
+      bnb.priorities = param_bool(specs, opt.params, "visits-first");
+      polish = param_bool(specs, opt.params, "polish");
       bnb.strong_branching_candidates = static_cast<int>(param_int(specs, opt.params, "strong-branching"));
       const std::string f = param_text(specs, opt.params, "factor");
       if (f == "dense") bnb.lp.factor = mip::FactorKind::dense;
@@ -223,7 +273,9 @@ Result MipGapSolver::solve(const Problem& p, const SolveOptions& opt) {
       bnb.progress = [&](const std::string& line) { log(opt.log_level, LogLevel::info, name() + " " + line); };
     auto subtour = model.make_subtour_separator();
     auto clique = model.make_clique_separator();
-    auto rounding = model.make_rounding_heuristic();
+    std::unique_ptr<mip::PrimalHeuristic> rounding;
+    if (polish) rounding = std::make_unique<RoundAndPolish>(p, model, start_idle, opt.seed, clock);
+    else rounding = model.make_rounding_heuristic();
     std::vector<mip::CutSeparator*> seps;
     // The subtour separator is always on: it also enforces connectivity at
     // integral points (exactness when visits of zero duration share a site).

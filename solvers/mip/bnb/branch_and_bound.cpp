@@ -82,7 +82,8 @@ class Search {
   Search(const MipModel& model, const BnbOptions& opt, const std::vector<CutSeparator*>& seps,
          PrimalHeuristic* heur)
       : model_(model), opt_(opt), seps_(seps), heur_(heur), lp_(model.lp, lp_options(opt)),
-        pc_(model.lp.num_cols()), step_(objective_step(model)), t0_(Clock::now()) {
+        pc_(model.lp.num_cols()), step_(objective_step(model)), t0_(Clock::now()),
+        priority_(opt.priorities ? model.priority : std::vector<int>(model.priority.size(), 0)) {
     for (int j = 0; j < model.lp.num_cols(); ++j) {
       root_lb_.push_back(model.lp.col_lb(j));
       root_ub_.push_back(model.lp.col_ub(j));
@@ -140,6 +141,7 @@ class Search {
   const double step_;  // objective_step(); 0: none
   Clock::time_point t0_;
   std::vector<double> root_lb_, root_ub_;
+  const std::vector<int> priority_;  // the model's branching priorities, or all 0 (BnbOptions::priorities)
   std::vector<int> applied_;  // columns whose LP bounds differ from the root's
   std::priority_queue<Node, std::vector<Node>, NodeOrder> open_;
   bool has_inc_ = false;
@@ -190,12 +192,12 @@ int Search::strong_branch(const std::vector<double>& x, double obj, std::vector<
     if (!model_.integer[k]) continue;
     const double f = x[k] - std::floor(x[k]);
     if (f <= opt_.integrality_tol || f >= 1.0 - opt_.integrality_tol) continue;
-    if (model_.priority[k] > top) {
-      top = model_.priority[k];
+    if (priority_[k] > top) {
+      top = priority_[k];
       cand.clear();
       unreliable.clear();
     }
-    if (model_.priority[k] < top) continue;
+    if (priority_[k] < top) continue;
     cand.push_back(j);
     if (!pc_.reliable(j, opt_.reliability)) unreliable.push_back({std::abs(f - 0.5), j});
   }
@@ -409,7 +411,7 @@ bool Search::cut_loop(int rounds, double& obj, bool root, bool with_gomory) {
     const std::vector<double> x(lp_.x().begin(), lp_.x().end());
     const bool frac = is_fractional(model_, x, opt_.integrality_tol);
     const bool gomory = with_gomory && frac && opt_.gomory_cuts > 0;
-    const bool mir = with_gomory && frac && opt_.mir_cuts > 0;
+    const bool mir = (root || opt_.mir_in_tree) && frac && opt_.mir_cuts > 0;
     if ((seps_.empty() && !gomory && !mir) || (frac && round >= rounds)) return true;
     cuts_.clear();
     for (CutSeparator* s : seps_) s->separate(x, cuts_);
@@ -423,7 +425,7 @@ bool Search::cut_loop(int rounds, double& obj, bool root, bool with_gomory) {
     if (mir) {
       detail::MirOptions o;
       o.max_cuts = opt_.mir_cuts;
-      detail::mir_cuts(model_, lp_.model(), x, o, cuts_);
+      detail::mir_cuts(model_, lp_.model(), root_lb_, root_ub_, x, o, cuts_);
     }
     std::vector<LpSolver::Row> rows;
     for (std::size_t k = 0; k < cuts_.size(); ++k) {
@@ -596,7 +598,7 @@ MipResult Search::run(const std::optional<std::vector<double>>& start, BnbStats&
     }
     const int j = opt_.strong_branching_candidates > 0 && cur->depth <= opt_.strong_branching_depth
                       ? strong_branch(x, obj, fixings)
-                      : detail::select_branching_column(model_, x, pc_, opt_.integrality_tol, opt_.reliability);
+                      : detail::select_branching_column(model_, priority_, x, pc_, opt_.integrality_tol, opt_.reliability);
     if (j == kNodeInfeasible) {
       cur.reset();
       continue;

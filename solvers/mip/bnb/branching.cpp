@@ -45,7 +45,7 @@ bool Pseudocosts::reliable(int j, int min_observations) const {
   return n_down_[k] >= min_observations && n_up_[k] >= min_observations;
 }
 
-int select_branching_column(const MipModel& model, const std::vector<double>& x,
+int select_branching_column(const MipModel& model, const std::vector<int>& priority, const std::vector<double>& x,
                             const Pseudocosts& pc, double integrality_tol, int reliability) {
   int top = INT_MIN;
   std::vector<int> cand;
@@ -54,7 +54,7 @@ int select_branching_column(const MipModel& model, const std::vector<double>& x,
     if (!model.integer[k]) continue;
     const double f = x[k] - std::floor(x[k]);
     if (f <= integrality_tol || f >= 1.0 - integrality_tol) continue;
-    const int prio = model.priority[k];
+    const int prio = priority[k];
     if (prio > top) {
       top = prio;
       cand.clear();

@@ -30,11 +30,12 @@ class Pseudocosts {
 };
 
 /// The rule: candidates are the fractional integer columns of the highest
-/// branching priority present. If every candidate's pseudocosts are reliable,
+/// branching priority present (`priority`, per column: the model's, or all
+/// alike). If every candidate's pseudocosts are reliable,
 /// the product score max(eps, down*f) * max(eps, up*(1-f)) picks; otherwise
 /// the most fractional (f closest to 1/2), ties to the lower index.
 /// Returns -1 when x is integral.
-int select_branching_column(const MipModel& model, const std::vector<double>& x,
+int select_branching_column(const MipModel& model, const std::vector<int>& priority, const std::vector<double>& x,
                             const Pseudocosts& pc, double integrality_tol, int reliability);
 
 }  // namespace exsched::mip::detail

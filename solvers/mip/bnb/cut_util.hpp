@@ -16,14 +16,15 @@ struct CutLimits {
   int max_support = -1;        // nonzeros; -1: no limit
 };
 
-/// Turns sum_{c in touched} coef[c] x_c >= rhs into `cut`: columns fixed in
-/// `bounds` go to the right-hand side, coefficients below 1e-9 of the
+/// Turns sum_{c in touched} coef[c] x_c >= rhs into `cut`: columns fixed by
+/// the bounds lb, ub go to the right-hand side, coefficients below 1e-9 of the
 /// largest are dropped with the right-hand side relaxed by their largest
 /// contribution over the bounds (no finite bound: rejected). Rejects the cut
 /// when it breaks a limit or x does not violate it enough; otherwise scales
 /// it to largest coefficient 1 with a hair of slack for round-off and
 /// returns its efficacy (0 when rejected).
-inline double finish_cut(const LpModel& bounds, const std::vector<double>& x, const std::vector<double>& coef,
+inline double finish_cut(const std::vector<double>& lb, const std::vector<double>& ub, const std::vector<double>& x,
+                         const std::vector<double>& coef,
                          const std::vector<int>& touched, double rhs, const CutLimits& lim, Cut& cut) {
   cut.entries.clear();
   double maxabs = 0.0;
@@ -34,7 +35,7 @@ inline double finish_cut(const LpModel& bounds, const std::vector<double>& x, co
     const auto k = static_cast<std::size_t>(c);
     const double pi = coef[k];
     if (pi == 0.0) continue;
-    const double l = bounds.col_lb(c), u = bounds.col_ub(c);
+    const double l = lb[k], u = ub[k];
     if (l == u) {
       rhs -= pi * l;
       continue;

@@ -57,6 +57,8 @@ void gomory_cuts(const MipModel& model, const LpSolver& lp, const GomoryOptions&
         integral_row[static_cast<std::size_t>(i)] = 0;
         break;
       }
+  std::vector<double> col_lb(static_cast<std::size_t>(n)), col_ub(static_cast<std::size_t>(n));
+  for (int j = 0; j < n; ++j) col_lb[static_cast<std::size_t>(j)] = M.col_lb(j), col_ub[static_cast<std::size_t>(j)] = M.col_ub(j);
   const CutLimits limits{opt.max_dynamism, opt.min_efficacy, opt.max_support >= 0 ? opt.max_support : std::max(100, n / 2)};
 
   std::vector<double> row, coef(static_cast<std::size_t>(n), 0.0);
@@ -130,7 +132,7 @@ void gomory_cuts(const MipModel& model, const LpSolver& lp, const GomoryOptions&
     }
 
     Cut cut;
-    if (finish_cut(M, x, coef, touched, rhs, limits, cut) > 0.0) out.push_back(std::move(cut));
+    if (finish_cut(col_lb, col_ub, x, coef, touched, rhs, limits, cut) > 0.0) out.push_back(std::move(cut));
   }
 }
 

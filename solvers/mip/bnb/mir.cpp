@@ -103,8 +103,11 @@ std::vector<std::vector<VarBound>> variable_bounds(const MipModel& model, const 
   return vb;
 }
 
-void mir_cuts(const MipModel& model, const LpModel& M, const std::vector<double>& x, const MirOptions& opt,
+void mir_cuts(const MipModel& model, const LpModel& M, const std::vector<double>& col_lb,
+              const std::vector<double>& col_ub, const std::vector<double>& x, const MirOptions& opt,
               std::vector<Cut>& out) {
+  auto lb_of = [&](int j) { return col_lb[static_cast<std::size_t>(j)]; };
+  auto ub_of = [&](int j) { return col_ub[static_cast<std::size_t>(j)]; };
   const int n = M.num_cols(), m = M.num_rows();
   auto is_int = [&](int j) { return model.integer[static_cast<std::size_t>(j)] != 0; };
   std::vector<char> vb_row;
@@ -130,12 +133,12 @@ void mir_cuts(const MipModel& model, const LpModel& M, const std::vector<double>
   auto closest = [&](int j, bool want_lower) {
     Closest best;
     const double z = xv(j);
-    const double lb = M.col_lb(j), ub = M.col_ub(j);
+    const double lb = lb_of(j), ub = ub_of(j);
     if (want_lower && std::isfinite(lb)) best = {z - lb, BoundKind::lower, nullptr};
     if (!want_lower && std::isfinite(ub)) best = {ub - z, BoundKind::upper, nullptr};
     for (const VarBound& b : vbs[static_cast<std::size_t>(j)]) {
       if (b.upper == want_lower) continue;
-      if (!std::isfinite(M.col_lb(b.col)) || !std::isfinite(M.col_ub(b.col))) continue;
+      if (!std::isfinite(lb_of(b.col)) || !std::isfinite(ub_of(b.col))) continue;
       const double val = b.d * xv(b.col) + b.d0;
       const double dist = b.upper ? val - z : z - val;
       // Variable bounds are preferred on ties (they tie the continuous column to an integer one).
@@ -173,8 +176,8 @@ void mir_cuts(const MipModel& model, const LpModel& M, const std::vector<double>
       if (!std::isfinite(b.dist)) return 0.0;  // no bound to write it from
       double c = 0.0;
       switch (b.kind) {
-        case BoundKind::lower: beta0 -= a * M.col_lb(j); c = a; break;
-        case BoundKind::upper: beta0 -= a * M.col_ub(j); c = -a; break;
+        case BoundKind::lower: beta0 -= a * lb_of(j); c = a; break;
+        case BoundKind::upper: beta0 -= a * ub_of(j); c = -a; break;
         case BoundKind::var_lower: ia.add(b.vb->col, a * b.vb->d); beta0 -= a * b.vb->d0; c = a; break;
         case BoundKind::var_upper: ia.add(b.vb->col, a * b.vb->d); beta0 -= a * b.vb->d0; c = -a; break;
       }
@@ -188,7 +191,7 @@ void mir_cuts(const MipModel& model, const LpModel& M, const std::vector<double>
     for (int k : ia.touched) {
       const auto ku = static_cast<std::size_t>(k);
       double& g = ia.v[ku];
-      const double l = std::ceil(M.col_lb(k) - 1e-9), u = std::floor(M.col_ub(k) + 1e-9);
+      const double l = std::ceil(lb_of(k) - 1e-9), u = std::floor(ub_of(k) + 1e-9);
       lo[ku] = l;
       up[ku] = u;
       if (g == 0.0) continue;
@@ -239,14 +242,14 @@ void mir_cuts(const MipModel& model, const LpModel& M, const std::vector<double>
       for (const Substituted& s : conts) {
         const double C = s.c / (delta * (1.0 - f0));
         switch (s.kind) {
-          case BoundKind::lower: pi.add(s.col, C); rhs += C * M.col_lb(s.col); break;
-          case BoundKind::upper: pi.add(s.col, -C); rhs -= C * M.col_ub(s.col); break;
+          case BoundKind::lower: pi.add(s.col, C); rhs += C * lb_of(s.col); break;
+          case BoundKind::upper: pi.add(s.col, -C); rhs -= C * ub_of(s.col); break;
           case BoundKind::var_lower: pi.add(s.col, C); pi.add(s.vb->col, -C * s.vb->d); rhs += C * s.vb->d0; break;
           case BoundKind::var_upper: pi.add(s.col, -C); pi.add(s.vb->col, C * s.vb->d); rhs -= C * s.vb->d0; break;
         }
       }
       for (int j : pi.touched) pi.v[static_cast<std::size_t>(j)] = -pi.v[static_cast<std::size_t>(j)];
-      return finish_cut(M, x, pi.v, pi.touched, -rhs, limits, cut);
+      return finish_cut(col_lb, col_ub, x, pi.v, pi.touched, -rhs, limits, cut);
     };
 
     // 3. Divisors: the |coefficients| of the columns inside their bounds.

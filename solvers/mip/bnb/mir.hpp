@@ -38,11 +38,13 @@ std::vector<std::vector<VarBound>> variable_bounds(const MipModel& model, const 
 
 /// Appends to `out` the c-MIR cuts violated by x (column values) that the
 /// aggregation heuristic finds in the rows of `lp` (the LP being solved: the
-/// model's rows, and the cuts added so far, which makes cuts of higher rank
-/// possible). `lp` has `model`'s columns, with bounds that are valid for
-/// every solution the cuts must keep: the cuts are global only when those
-/// bounds are (the branch-and-bound calls it at the root only).
-void mir_cuts(const MipModel& model, const LpModel& lp, const std::vector<double>& x, const MirOptions& options,
+/// model's rows and the cuts added so far, which makes cuts of higher rank
+/// possible), with the column bounds col_lb, col_ub (`lp`'s column bounds
+/// are not read: in a tree node they are the node's). The cuts are valid for
+/// every solution of `lp`'s rows inside those bounds, so they are global
+/// when the bounds are (the branch-and-bound passes the root's).
+void mir_cuts(const MipModel& model, const LpModel& lp, const std::vector<double>& col_lb,
+              const std::vector<double>& col_ub, const std::vector<double>& x, const MirOptions& options,
               std::vector<Cut>& out);
 
 }  // namespace exsched::mip::detail

@@ -64,11 +64,13 @@ struct BnbOptions {
   double integrality_tol = 1e-6;    // |x - round(x)| below this is integral
   double feasibility_tol = 1e-6;    // row/bound violation accepted for an incumbent (at least twice lp.primal_tol is used)
   int reliability = 4;              // pseudocost observations per direction before trusting them
+  bool priorities = true;           // branch on the highest MipModel::priority first (false: all columns alike)
   int root_cut_rounds = 40;         // separation rounds at the root
   int node_cut_rounds = 1;          // separation rounds in tree nodes
   int node_cut_depth = 3;           // separate in nodes up to this depth (and integral points always)
   int gomory_cuts = 0;              // Gomory mixed-integer cuts per root round, from the tableau (0: off)
-  int mir_cuts = 50;                // c-MIR cuts per root round, from aggregations of the LP's rows (0: off)
+  int mir_cuts = 50;                // c-MIR cuts per round, from aggregations of the LP's rows (0: off)...
+  bool mir_in_tree = true;          // ...at the root, and in the tree nodes that separate (with the root's bounds: global cuts)
   int heuristic_frequency = 20;     // run the primal heuristic every this many nodes (and at the root)
   bool plunge = true;               // depth-first plunging
   bool reduced_cost_fixing = true;  // fix columns whose reduced cost exceeds the gap
