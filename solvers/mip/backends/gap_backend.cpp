@@ -45,6 +45,17 @@ int reward_objective(const Problem& p) {
   return -1;
 }
 
+// Options for a gap heuristic run inside a mip solve: quiet, seeded, with a
+// time limit, and for ils and sails the idle-iteration stop.
+SolveOptions heuristic_options(const std::string& backend, std::uint64_t seed, double time_limit_s, long long idle) {
+  SolveOptions sub;
+  sub.seed = seed;
+  sub.log_level = LogLevel::quiet;
+  sub.time_limit_s = time_limit_s;
+  if (backend == "ils" || backend == "sails") sub.params["max_no_improve"] = std::to_string(idle);
+  return sub;
+}
+
 // The tree's primal heuristic: the model's LP rounding, then ils started from
 // the rounded route (a few milliseconds on a 100-visit OPTW file), so that
 // every call searches a different, LP-guided neighbourhood. Deterministic:
@@ -60,12 +71,8 @@ class RoundAndPolish final : public mip::PrimalHeuristic {
     if (!x) return x;
     const std::optional<Schedule> rounded = model_.decode(*x);
     if (!rounded || clock_.remaining_s() <= 0.0) return x;
-    SolveOptions sub;
-    sub.seed = seed_ + calls_++;
-    sub.log_level = LogLevel::quiet;
+    SolveOptions sub = heuristic_options("ils", seed_ + calls_++, std::min(0.1, 0.01 * clock_.remaining_s()), idle_);
     sub.incumbent = *rounded;
-    sub.time_limit_s = std::min(0.1, 0.01 * clock_.remaining_s());
-    sub.params["max_no_improve"] = std::to_string(idle_);
     const Result h = ils_->solve(p_, sub);
     if (has_schedule(h))
       if (auto y = model_.encode(h.schedule); y && model_.reward_of(*y) > model_.reward_of(*x)) return y;
@@ -245,14 +252,9 @@ Result MipGapSolver::solve(const Problem& p, const SolveOptions& opt) {
   if (start_backend != "none" && model.num_visits_kept() > 0) {
     try {
       auto heuristic = make_gap_solver(start_backend);
-      SolveOptions sub;
-      sub.seed = opt.seed;
-      sub.log_level = LogLevel::quiet;
       double limit = start_time;
       if (std::isfinite(opt.time_limit_s)) limit = std::min(limit, 0.05 * opt.time_limit_s);
-      sub.time_limit_s = limit;
-      if (start_backend == "ils" || start_backend == "sails") sub.params["max_no_improve"] = std::to_string(start_idle);
-      const Result h = heuristic->solve(p, sub);
+      const Result h = heuristic->solve(p, heuristic_options(start_backend, opt.seed, limit, start_idle));
       if (has_schedule(h)) offer(h.schedule);
     } catch (const InputError& e) {
       log(opt.log_level, LogLevel::warning, name() + ": no primal start: " + e.what());
@@ -273,15 +275,15 @@ Result MipGapSolver::solve(const Problem& p, const SolveOptions& opt) {
       bnb.progress = [&](const std::string& line) { log(opt.log_level, LogLevel::info, name() + " " + line); };
     auto subtour = model.make_subtour_separator();
     auto clique = model.make_clique_separator();
-    std::unique_ptr<mip::PrimalHeuristic> rounding;
-    if (polish) rounding = std::make_unique<RoundAndPolish>(p, model, start_idle, opt.seed, clock);
-    else rounding = model.make_rounding_heuristic();
+    std::unique_ptr<mip::PrimalHeuristic> tree_heuristic;
+    if (polish) tree_heuristic = std::make_unique<RoundAndPolish>(p, model, start_idle, opt.seed, clock);
+    else tree_heuristic = model.make_rounding_heuristic();
     std::vector<mip::CutSeparator*> seps;
     // The subtour separator is always on: it also enforces connectivity at
     // integral points (exactness when visits of zero duration share a site).
     seps.push_back(subtour.get());
     if (cuts) seps.push_back(clique.get());
-    out = mip::branch_and_bound(model.mip(), bnb, seps, rounding.get(), start, &bs);
+    out = mip::branch_and_bound(model.mip(), bnb, seps, tree_heuristic.get(), start, &bs);
     res.stats["cuts"] = static_cast<double>(bs.cuts);
     res.stats["gomory_cuts"] = static_cast<double>(bs.gomory_cuts);
     res.stats["mir_cuts"] = static_cast<double>(bs.mir_cuts);

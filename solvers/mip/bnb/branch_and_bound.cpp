@@ -126,7 +126,9 @@ class Search {
   // Solves the LP of the current bounds; false when the node is done
   // (infeasible or pruned); sets stop_ on limits.
   bool solve_lp(double& obj);
-  bool cut_loop(int rounds, double& obj, bool root, bool gomory);
+  // At the root also Gomory (gomory_cuts) rounds; c-MIR at the root and,
+  // with mir_in_tree, in the tree.
+  bool cut_loop(int rounds, double& obj, bool root);
   // Rows added since row `first` whose slack is basic (inactive cuts) are
   // removed. Returns how many.
   int remove_inactive_rows(int first);
@@ -405,12 +407,12 @@ bool Search::solve_lp(double& obj) {
 }
 
 // Separation rounds at the current node. Returns false when the node is done.
-bool Search::cut_loop(int rounds, double& obj, bool root, bool with_gomory) {
+bool Search::cut_loop(int rounds, double& obj, bool root) {
   int stalls = 0;
   for (int round = 0;; ++round) {
     const std::vector<double> x(lp_.x().begin(), lp_.x().end());
     const bool frac = is_fractional(model_, x, opt_.integrality_tol);
-    const bool gomory = with_gomory && frac && opt_.gomory_cuts > 0;
+    const bool gomory = root && frac && opt_.gomory_cuts > 0;
     const bool mir = (root || opt_.mir_in_tree) && frac && opt_.mir_cuts > 0;
     if ((seps_.empty() && !gomory && !mir) || (frac && round >= rounds)) return true;
     cuts_.clear();
@@ -527,7 +529,7 @@ MipResult Search::run(const std::optional<std::vector<double>>& start, BnbStats&
     if (alive) {
       const bool root = cur->depth == 0;
       const int rounds = root ? opt_.root_cut_rounds : cur->depth <= opt_.node_cut_depth ? opt_.node_cut_rounds : 0;
-      alive = cut_loop(rounds, obj, root, /*gomory=*/root);
+      alive = cut_loop(rounds, obj, root);
       if (stop_) break;
       if (root) {
         stats.root_bound = alive ? obj : (has_inc_ ? inc_obj_ : kInf);

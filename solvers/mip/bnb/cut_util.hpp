@@ -1,6 +1,7 @@
 #pragma once
-// The last step every generic cut of the branch-and-bound shares (Gomory,
-// c-MIR): a cut accumulated densely on the columns is cleaned and checked.
+// What every generic cut of the branch-and-bound shares (Gomory, c-MIR): the
+// dense accumulator a cut is built in, and the last step that cleans and
+// checks it.
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -10,13 +11,36 @@
 
 namespace exsched::mip::detail {
 
+/// A dense vector over the columns with the list of the positions written.
+struct ColumnAccumulator {
+  std::vector<double> v;
+  std::vector<char> mark;
+  std::vector<int> touched;
+  explicit ColumnAccumulator(int n) : v(static_cast<std::size_t>(n), 0.0), mark(static_cast<std::size_t>(n), 0) {}
+  void add(int j, double a) {
+    const auto k = static_cast<std::size_t>(j);
+    if (!mark[k]) {
+      mark[k] = 1;
+      touched.push_back(j);
+    }
+    v[k] += a;
+  }
+  void clear() {
+    for (int j : touched) {
+      v[static_cast<std::size_t>(j)] = 0.0;
+      mark[static_cast<std::size_t>(j)] = 0;
+    }
+    touched.clear();
+  }
+};
+
 struct CutLimits {
   double max_dynamism = 1e6;   // largest / smallest |coefficient| kept
   double min_efficacy = 1e-5;  // violation / ||coefficients||_2
   int max_support = -1;        // nonzeros; -1: no limit
 };
 
-/// Turns sum_{c in touched} coef[c] x_c >= rhs into `cut`: columns fixed by
+/// Turns sum_c coef[c] x_c >= rhs into `cut`: columns fixed by
 /// the bounds lb, ub go to the right-hand side, coefficients below 1e-9 of the
 /// largest are dropped with the right-hand side relaxed by their largest
 /// contribution over the bounds (no finite bound: rejected). Rejects the cut
@@ -24,16 +48,15 @@ struct CutLimits {
 /// it to largest coefficient 1 with a hair of slack for round-off and
 /// returns its efficacy (0 when rejected).
 inline double finish_cut(const std::vector<double>& lb, const std::vector<double>& ub, const std::vector<double>& x,
-                         const std::vector<double>& coef,
-                         const std::vector<int>& touched, double rhs, const CutLimits& lim, Cut& cut) {
+                         const ColumnAccumulator& coef, double rhs, const CutLimits& lim, Cut& cut) {
   cut.entries.clear();
   double maxabs = 0.0;
-  for (int c : touched) maxabs = std::max(maxabs, std::abs(coef[static_cast<std::size_t>(c)]));
+  for (int c : coef.touched) maxabs = std::max(maxabs, std::abs(coef.v[static_cast<std::size_t>(c)]));
   if (!(maxabs > 0.0) || !std::isfinite(maxabs)) return 0.0;
   double minabs = kInf, norm2 = 0.0, activity = 0.0;
-  for (int c : touched) {
+  for (int c : coef.touched) {
     const auto k = static_cast<std::size_t>(c);
-    const double pi = coef[k];
+    const double pi = coef.v[k];
     if (pi == 0.0) continue;
     const double l = lb[k], u = ub[k];
     if (l == u) {

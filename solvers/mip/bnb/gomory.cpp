@@ -61,24 +61,8 @@ void gomory_cuts(const MipModel& model, const LpSolver& lp, const GomoryOptions&
   for (int j = 0; j < n; ++j) col_lb[static_cast<std::size_t>(j)] = M.col_lb(j), col_ub[static_cast<std::size_t>(j)] = M.col_ub(j);
   const CutLimits limits{opt.max_dynamism, opt.min_efficacy, opt.max_support >= 0 ? opt.max_support : std::max(100, n / 2)};
 
-  std::vector<double> row, coef(static_cast<std::size_t>(n), 0.0);
-  std::vector<int> touched;
-  std::vector<char> mark(static_cast<std::size_t>(n), 0);
-  auto add = [&](int col, double value) {
-    const auto k = static_cast<std::size_t>(col);
-    if (!mark[k]) {
-      mark[k] = 1;
-      touched.push_back(col);
-    }
-    coef[k] += value;
-  };
-  auto clear = [&] {
-    for (int c : touched) {
-      coef[static_cast<std::size_t>(c)] = 0.0;
-      mark[static_cast<std::size_t>(c)] = 0;
-    }
-    touched.clear();
-  };
+  std::vector<double> row;
+  ColumnAccumulator coef(n);
 
   for (const auto& [dist, j] : rows) {
     (void)dist;
@@ -99,7 +83,7 @@ void gomory_cuts(const MipModel& model, const LpSolver& lp, const GomoryOptions&
     if (f0 < opt.min_fraction || f0 > 1.0 - opt.min_fraction) continue;
 
     // The cut sum pi_v z_v >= rhs on columns and slacks, slacks substituted.
-    clear();
+    coef.clear();
     double rhs = 1.0;
     for (int v = 0; v < n + m; ++v) {
       const double alpha = row[static_cast<std::size_t>(v)];
@@ -125,14 +109,14 @@ void gomory_cuts(const MipModel& model, const LpSolver& lp, const GomoryOptions&
       const double pi = at_lower ? c : -c;
       rhs += at_lower ? c * l : -c * u;
       if (v < n) {
-        add(v, pi);
+        coef.add(v, pi);
       } else {
-        for (const Entry& e : M.row(v - n)) add(e.index, pi * e.value);
+        for (const Entry& e : M.row(v - n)) coef.add(e.index, pi * e.value);
       }
     }
 
     Cut cut;
-    if (finish_cut(col_lb, col_ub, x, coef, touched, rhs, limits, cut) > 0.0) out.push_back(std::move(cut));
+    if (finish_cut(col_lb, col_ub, x, coef, rhs, limits, cut) > 0.0) out.push_back(std::move(cut));
   }
 }
 

@@ -16,7 +16,7 @@
 //    f_k = g_k - floor(g_k) (Nemhauser and Wolsey 1988, II.1.7).
 // The heuristic of Marchand and Wolsey (2001) picks delta among the
 // |coefficients| of the integer columns strictly inside their bounds, then
-// tries delta/2, /4, /8, then flips the complementation of those columns one
+// tries smaller divisors (see the code for the exact sequence), then flips the complementation of those columns one
 // at a time, keeping what raises the efficacy. When no divisor gives a cut,
 // the continuous column farthest from its bounds is eliminated by adding a
 // tight row that holds it, up to max_aggregation rows.
@@ -35,29 +35,6 @@ namespace {
 
 constexpr double kTightTol = 1e-6;   // a row is tight when its slack is below this (relative)
 constexpr double kMinDistance = 1e-6;  // a continuous column this close to a bound is not eliminated
-
-// A dense vector over the columns with the list of its nonzero positions.
-struct Sparse {
-  std::vector<double> v;
-  std::vector<char> mark;
-  std::vector<int> touched;
-  explicit Sparse(int n) : v(static_cast<std::size_t>(n), 0.0), mark(static_cast<std::size_t>(n), 0) {}
-  void add(int j, double a) {
-    const auto k = static_cast<std::size_t>(j);
-    if (!mark[k]) {
-      mark[k] = 1;
-      touched.push_back(j);
-    }
-    v[k] += a;
-  }
-  void clear() {
-    for (int j : touched) {
-      v[static_cast<std::size_t>(j)] = 0.0;
-      mark[static_cast<std::size_t>(j)] = 0;
-    }
-    touched.clear();
-  }
-};
 
 // How a continuous column is written through a bound.
 enum class BoundKind : std::uint8_t { lower, upper, var_lower, var_upper };
@@ -151,7 +128,7 @@ void mir_cuts(const MipModel& model, const LpModel& M, const std::vector<double>
     return lo.dist <= hi.dist ? lo : hi;
   };
 
-  Sparse agg(n), ia(n), pi(n);
+  ColumnAccumulator agg(n), ia(n), pi(n);
   std::vector<Substituted> conts;
   std::vector<double> lo(static_cast<std::size_t>(n)), up(static_cast<std::size_t>(n));
   std::vector<char> comp(static_cast<std::size_t>(n), 0);
@@ -249,7 +226,7 @@ void mir_cuts(const MipModel& model, const LpModel& M, const std::vector<double>
         }
       }
       for (int j : pi.touched) pi.v[static_cast<std::size_t>(j)] = -pi.v[static_cast<std::size_t>(j)];
-      return finish_cut(col_lb, col_ub, x, pi.v, pi.touched, -rhs, limits, cut);
+      return finish_cut(col_lb, col_ub, x, pi, -rhs, limits, cut);
     };
 
     // 3. Divisors: the |coefficients| of the columns inside their bounds.
@@ -267,6 +244,9 @@ void mir_cuts(const MipModel& model, const LpModel& M, const std::vector<double>
       if (e > best) best = e, best_delta = d, best_cut = trial;
     }
     if (best == 0.0) return 0.0;
+    // Then smaller divisors, each from the best so far (after a gain at /2
+    // the next try is /8 of the first, as written here; Marchand and Wolsey
+    // divide the first best by 2, 4 and 8).
     for (double div : {2.0, 4.0, 8.0}) {
       const double e = eval(best_delta / div, trial);
       if (e > best) best = e, best_delta /= div, best_cut = trial;
