@@ -169,7 +169,69 @@ TEST(BasisFactor, SingularBasisIsReportedAndRepaired) {
   for (int r : slack_rows) repaired.push_back({{r, -1.0}});
   BasisFactor f;
   EXPECT_TRUE(f.factor(m, repaired, FactorKind::dense, 64));
-  EXPECT_FALSE(select_independent(m, cols, 3, kept, slack_rows));  // above the size limit
+  // The size limit applies to the kernel left after the triangular peeling:
+  // a dense matrix is all kernel.
+  std::vector<SparseColumn> full(static_cast<std::size_t>(m));
+  std::uniform_real_distribution<double> u(1.0, 2.0);
+  for (int j = 0; j < m; ++j)
+    for (int i = 0; i < m; ++i) full[static_cast<std::size_t>(j)].push_back({i, u(rng)});
+  EXPECT_FALSE(select_independent(m, full, 3, kept, slack_rows));
+  EXPECT_TRUE(select_independent(m, full, 6, kept, slack_rows));
+}
+
+// Sparse candidate sets with planted dependencies (repeated columns, sums of
+// two, empty and tiny columns, more or fewer candidates than rows): the kept
+// columns are as many as the rank of all candidates (a maximal independent
+// set), and with the slacks of the other rows they make a nonsingular basis.
+TEST(BasisFactor, RepairKeepsAMaximalIndependentSet) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int peeled_small_kernel = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const int m = 4 + static_cast<int>(rng() % 37);
+    const int k = std::max(1, m - 4 + static_cast<int>(rng() % 9));
+    std::vector<SparseColumn> cols;
+    for (int j = 0; j < k; ++j) {
+      SparseColumn c;
+      const int kind = static_cast<int>(rng() % 10);
+      if (kind == 0 && cols.size() >= 1) {
+        c = cols[rng() % cols.size()];  // a repeated column
+      } else if (kind == 1 && cols.size() >= 2) {
+        const auto& a = cols[rng() % cols.size()];
+        const auto& b = cols[rng() % cols.size()];
+        c = a;
+        for (const Entry& e : b) c.push_back({e.index, 0.5 * e.value});  // duplicates summed
+      } else if (kind == 2) {
+        if (rng() % 2) c.push_back({static_cast<int>(rng() % m), 1e-14});  // numerically empty
+      } else if (kind == 3) {
+        c.push_back({static_cast<int>(rng() % m), -1.0});  // a slack
+      } else {
+        const int nnz = 1 + static_cast<int>(rng() % 3);
+        for (int t = 0; t < nnz; ++t) c.push_back({static_cast<int>(rng() % m), u(rng) + (u(rng) > 0 ? 1.0 : -1.0)});
+      }
+      cols.push_back(std::move(c));
+    }
+    Eigen::MatrixXd b = Eigen::MatrixXd::Zero(m, k);
+    for (int j = 0; j < k; ++j)
+      for (const Entry& e : cols[static_cast<std::size_t>(j)]) b(e.index, j) += e.value;
+    Eigen::FullPivLU<Eigen::MatrixXd> lu(b);
+    lu.setThreshold(1e-9);
+    std::vector<int> kept, slack_rows;
+    ASSERT_TRUE(select_independent(m, cols, m, kept, slack_rows)) << "trial " << trial;
+    EXPECT_EQ(static_cast<int>(kept.size()), static_cast<int>(lu.rank())) << "trial " << trial;
+    ASSERT_EQ(kept.size() + slack_rows.size(), static_cast<std::size_t>(m)) << "trial " << trial;
+    std::vector<SparseColumn> basis;
+    for (int p : kept) basis.push_back(cols[static_cast<std::size_t>(p)]);
+    for (int r : slack_rows) basis.push_back({{r, -1.0}});
+    BasisFactor f;
+    EXPECT_TRUE(f.factor(m, basis, FactorKind::dense, 64)) << "trial " << trial;
+    std::vector<int> kept2, slack2;
+    if (select_independent(m, cols, 2, kept2, slack2)) {
+      ++peeled_small_kernel;
+      EXPECT_EQ(kept2, kept);
+    }
+  }
+  EXPECT_GE(peeled_small_kernel, 10);  // the peeling leaves a kernel of <= 2 rows on some of them (25 of 300)
 }
 
 }  // namespace

@@ -296,9 +296,20 @@ TEST(GapBackends, MirCutsKeepTheOptimum) {
 // branched first, the tree's c-MIR rounds off, the rounding heuristic
 // without its ils polish. Each reaches the brute-force optimum.
 TEST(GapBackends, SearchOptionsKeepTheOptimum) {
-  const Params variants[] = {{{"visits-first", "true"}}, {{"mir-in-tree", "false"}}, {{"polish", "false"}}};
+  const Params variants[] = {{{"visits-first", "true"}}, {{"mir-in-tree", "false"}}, {{"polish", "false"}},
+                             {{"strong-branching", "5"}}};
   for (const Params& v : variants)
     EXPECT_GE(generic_cuts_keep_the_optimum(63'000, v, "nodes"), 1) << v.begin()->first;
+}
+
+// The tree feeds the pseudocosts: child LPs that rise over their parent's
+// value are observed as gains (stat branch_gains). Until session 8 the
+// gain was taken after the child's value had replaced the parent's, so
+// every observation was 0 and pseudocost branching picked by index. With
+// reliability 0 the pseudocosts pick from the first branching on, and the
+// optimum is still the brute-force one.
+TEST(GapBackends, PseudocostsLearnFromTheTree) {
+  EXPECT_GE(generic_cuts_keep_the_optimum(64'000, {{"reliability", "0"}}, "branch_gains"), 10);
 }
 
 // validate() rejects such a gap, so a pipeline never makes one; the backends

@@ -138,6 +138,8 @@ class MipGapSolver final : public Solver {
                    "branch on the fractional visit (and reward piece) variables before any arc variable; false: "
                    "all alike, by fractionality and pseudocosts"});
       o.push_back({"strong-branching", T::integer, "0", "unreliable candidates tried per node (reliability branching; 0: most fractional)", 0, 1000});
+      o.push_back({"strong-branching-iterations", T::integer, "25", "dual simplex iterations per strong-branching trial", 1, 1000000});
+      o.push_back({"strong-branching-depth", T::integer, "10", "tree depth up to which nodes strong-branch", 0, 100000});
       o.push_back(OptionSpec::one_of("factor", "auto", "basis LU: auto, dense (Eigen) or sparse (KLU)",
                                      {"auto", "dense", "sparse"}));
       o.push_back(OptionSpec::one_of("pricing", "dse",
@@ -209,6 +211,8 @@ Result MipGapSolver::solve(const Problem& p, const SolveOptions& opt) {
       bnb.priorities = param_bool(specs, opt.params, "visits-first");
       polish = param_bool(specs, opt.params, "polish");
       bnb.strong_branching_candidates = static_cast<int>(param_int(specs, opt.params, "strong-branching"));
+      bnb.strong_branching_iterations = static_cast<int>(param_int(specs, opt.params, "strong-branching-iterations"));
+      bnb.strong_branching_depth = static_cast<int>(param_int(specs, opt.params, "strong-branching-depth"));
       const std::string f = param_text(specs, opt.params, "factor");
       if (f == "dense") bnb.lp.factor = mip::FactorKind::dense;
       else if (f == "sparse") bnb.lp.factor = mip::FactorKind::sparse;
@@ -291,6 +295,7 @@ Result MipGapSolver::solve(const Problem& p, const SolveOptions& opt) {
     res.stats["root_time_s"] = bs.root_time_s;
     res.stats["max_depth"] = bs.max_depth;
     res.stats["fixed_at_root"] = static_cast<double>(bs.fixed_at_root);
+    res.stats["branch_gains"] = static_cast<double>(bs.branch_gains);
     res.stats["rows_dropped_at_root"] = static_cast<double>(bs.rows_dropped_at_root);
   } else {
     mip::ReferenceOptions ro;

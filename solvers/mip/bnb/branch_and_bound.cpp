@@ -521,11 +521,15 @@ MipResult Search::run(const std::optional<std::vector<double>>& start, BnbStats&
     stats.max_depth = std::max(stats.max_depth, cur->depth);
     double obj = -kInf;
     bool alive = solve_lp(obj);
-    // The node's LP value bounds its subtree (kept if a limit stops us here).
+    // The gain over the parent's LP value (cur->bound until now) feeds the
+    // pseudocosts; then the node's LP value bounds its subtree (kept if a
+    // limit stops us here).
+    if (lp_.status() == LpStatus::optimal && cur->branch_col >= 0) {
+      pc_.observe(cur->branch_col, cur->branch_up, cur->branch_frac, obj - cur->bound);
+      if (obj > cur->bound) ++stats.branch_gains;
+    }
     if (lp_.status() == LpStatus::optimal) cur->bound = std::max(cur->bound, obj);
     if (stop_) break;
-    if (lp_.status() == LpStatus::optimal && cur->branch_col >= 0)
-      pc_.observe(cur->branch_col, cur->branch_up, cur->branch_frac, obj - cur->bound);
     if (alive) {
       const bool root = cur->depth == 0;
       const int rounds = root ? opt_.root_cut_rounds : cur->depth <= opt_.node_cut_depth ? opt_.node_cut_rounds : 0;

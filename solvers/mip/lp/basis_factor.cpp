@@ -211,23 +211,137 @@ bool select_independent(int m, const std::vector<SparseColumn>& candidates, int 
                         std::vector<int>& kept, std::vector<int>& slack_rows) {
   kept.clear();
   slack_rows.clear();
-  if (m > max_rows) return false;
   const int k = static_cast<int>(candidates.size());
-  if (k == 0) {
-    for (int i = 0; i < m; ++i) slack_rows.push_back(i);
-    return true;
+  // The columns with duplicate entries summed, and the largest magnitude.
+  std::vector<SparseColumn> cols(static_cast<std::size_t>(k));
+  double amax = 0.0;
+  for (int j = 0; j < k; ++j) {
+    SparseColumn c = candidates[static_cast<std::size_t>(j)];
+    std::sort(c.begin(), c.end(), [](const Entry& a, const Entry& b) { return a.index < b.index; });
+    SparseColumn& out = cols[static_cast<std::size_t>(j)];
+    for (const Entry& e : c) {
+      if (!out.empty() && out.back().index == e.index) out.back().value += e.value;
+      else out.push_back(e);
+    }
+    for (const Entry& e : out) amax = std::max(amax, std::abs(e.value));
   }
-  Eigen::MatrixXd b = Eigen::MatrixXd::Zero(m, k);
+  // Entries at most this are zeros here (FullPivLU's relative threshold).
+  const double zero = 1e-9 * amax;
+  // A singleton is pivoted on only when it is not small beside the rest of
+  // its column (row); otherwise it is left to the dense kernel.
+  constexpr double kSingletonShare = 1e-2;
+  const auto mu = static_cast<std::size_t>(m);
+  std::vector<std::vector<std::pair<int, double>>> rows(mu);  // (column, value)
+  std::vector<double> col_max(static_cast<std::size_t>(k), 0.0), row_max(mu, 0.0);
+  std::vector<int> col_count(static_cast<std::size_t>(k), 0), row_count(mu, 0);
   for (int j = 0; j < k; ++j)
-    for (const Entry& e : candidates[static_cast<std::size_t>(j)]) b(e.index, j) += e.value;
-  Eigen::FullPivLU<Eigen::MatrixXd> lu(b);
-  lu.setThreshold(1e-9);
-  const int r = static_cast<int>(lu.rank());
-  // P B Q = L U: the first r columns of B Q are independent, and they are
-  // nonsingular on the rows that P moves to the first r positions.
-  for (int j = 0; j < r; ++j) kept.push_back(lu.permutationQ().indices()(j));
+    for (const Entry& e : cols[static_cast<std::size_t>(j)]) {
+      if (std::abs(e.value) <= zero) continue;
+      const auto i = static_cast<std::size_t>(e.index);
+      rows[i].push_back({j, e.value});
+      ++col_count[static_cast<std::size_t>(j)];
+      ++row_count[i];
+      col_max[static_cast<std::size_t>(j)] = std::max(col_max[static_cast<std::size_t>(j)], std::abs(e.value));
+      row_max[i] = std::max(row_max[i], std::abs(e.value));
+    }
+  // Triangular peeling: a column with one entry in the rows left (a column
+  // singleton) pivots there and leaves with its row; so does a row with one
+  // entry in the columns left (a row singleton). In the order [column
+  // singletons, kernel, row singletons] the matrix is block upper triangular
+  // with nonsingular triangular corners, so only the kernel (what is left)
+  // needs the dense rank-revealing LU. A column left with no entry lies in
+  // the span of the column singletons (its rows all went with them) and is
+  // dropped. On network-like bases the kernel is a small part of the basis.
+  std::vector<char> col_alive(static_cast<std::size_t>(k), 1), row_alive(mu, 1);
+  std::vector<int> col_queue, row_queue;
+  for (int j = 0; j < k; ++j)
+    if (col_count[static_cast<std::size_t>(j)] <= 1) col_queue.push_back(j);
   for (int i = 0; i < m; ++i)
-    if (lu.permutationP().indices()(i) >= r) slack_rows.push_back(i);
+    if (row_count[static_cast<std::size_t>(i)] == 1) row_queue.push_back(i);
+  auto remove_row = [&](int i) {
+    row_alive[static_cast<std::size_t>(i)] = 0;
+    for (const auto& [c, v] : rows[static_cast<std::size_t>(i)]) {
+      const auto cu = static_cast<std::size_t>(c);
+      if (!col_alive[cu]) continue;
+      if (--col_count[cu] <= 1) col_queue.push_back(c);
+    }
+  };
+  auto remove_col = [&](int j) {
+    col_alive[static_cast<std::size_t>(j)] = 0;
+    for (const Entry& e : cols[static_cast<std::size_t>(j)]) {
+      const auto iu = static_cast<std::size_t>(e.index);
+      if (std::abs(e.value) <= zero || !row_alive[iu]) continue;
+      if (--row_count[iu] == 1) row_queue.push_back(e.index);
+    }
+  };
+  while (!col_queue.empty() || !row_queue.empty()) {
+    if (!col_queue.empty()) {
+      const int j = col_queue.back();
+      col_queue.pop_back();
+      const auto ju = static_cast<std::size_t>(j);
+      if (!col_alive[ju] || col_count[ju] > 1) continue;
+      if (col_count[ju] == 0) {
+        remove_col(j);  // dependent
+        continue;
+      }
+      for (const Entry& e : cols[ju]) {
+        const auto iu = static_cast<std::size_t>(e.index);
+        if (std::abs(e.value) <= zero || !row_alive[iu]) continue;
+        if (std::abs(e.value) >= kSingletonShare * col_max[ju]) {
+          kept.push_back(j);
+          remove_col(j);
+          remove_row(e.index);
+        }
+        break;
+      }
+      continue;
+    }
+    const int i = row_queue.back();
+    row_queue.pop_back();
+    const auto iu = static_cast<std::size_t>(i);
+    if (!row_alive[iu] || row_count[iu] != 1) continue;
+    for (const auto& [c, v] : rows[iu]) {
+      if (!col_alive[static_cast<std::size_t>(c)]) continue;
+      if (std::abs(v) >= kSingletonShare * row_max[iu]) {
+        kept.push_back(c);
+        remove_col(c);
+        remove_row(i);
+      }
+      break;
+    }
+  }
+  // The kernel: dense full-pivoting LU of the rows and columns left.
+  std::vector<int> krows, kcols;
+  for (int i = 0; i < m; ++i)
+    if (row_alive[static_cast<std::size_t>(i)]) krows.push_back(i);
+  for (int j = 0; j < k; ++j)
+    if (col_alive[static_cast<std::size_t>(j)]) kcols.push_back(j);
+  if (static_cast<int>(krows.size()) > max_rows) {
+    kept.clear();
+    return false;
+  }
+  if (!kcols.empty() && !krows.empty()) {
+    std::vector<int> local(mu, -1);
+    for (std::size_t r = 0; r < krows.size(); ++r) local[static_cast<std::size_t>(krows[r])] = static_cast<int>(r);
+    Eigen::MatrixXd b = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(krows.size()), static_cast<Eigen::Index>(kcols.size()));
+    for (std::size_t c = 0; c < kcols.size(); ++c)
+      for (const Entry& e : cols[static_cast<std::size_t>(kcols[c])]) {
+        const int r = local[static_cast<std::size_t>(e.index)];
+        if (r >= 0) b(r, static_cast<Eigen::Index>(c)) = e.value;
+      }
+    Eigen::FullPivLU<Eigen::MatrixXd> lu(b);
+    lu.setThreshold(1e-9);
+    const int r = static_cast<int>(lu.rank());
+    // P B Q = L U: the first r columns of B Q are independent, and they are
+    // nonsingular on the rows that P moves to the first r positions.
+    for (int c = 0; c < r; ++c) kept.push_back(kcols[static_cast<std::size_t>(lu.permutationQ().indices()(c))]);
+    for (std::size_t q = 0; q < krows.size(); ++q)
+      if (lu.permutationP().indices()(static_cast<Eigen::Index>(q)) >= r) slack_rows.push_back(krows[q]);
+  } else {
+    slack_rows = krows;
+  }
+  std::sort(kept.begin(), kept.end());
+  std::sort(slack_rows.begin(), slack_rows.end());
   return true;
 }
 

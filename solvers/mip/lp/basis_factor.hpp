@@ -91,8 +91,9 @@ class BasisFactor {
 
 /// Picks a nonsingular basis among `candidates` (column vectors of the full
 /// matrix [A -I], m rows): returns the positions in `candidates` kept, and the
-/// rows whose slack completes the basis. Uses a dense full-pivoting LU, so it
-/// is meant for m up to a few thousand; returns false above `max_rows`.
+/// rows whose slack completes the basis. Peels the column and row singletons
+/// off first (triangular parts) and uses a dense full-pivoting LU on the
+/// kernel left; returns false when that kernel has more than `max_rows` rows.
 bool select_independent(int m, const std::vector<SparseColumn>& candidates, int max_rows,
                         std::vector<int>& kept, std::vector<int>& slack_rows);
 

@@ -185,6 +185,7 @@ LpStatus LpSolver::Impl::run_phases() {
     // here: they would break the primal feasibility just reached).
     r = detail::run_primal(s, false);
     if (r == RunResult::unbounded) return LpStatus::unbounded;
+    if (r == RunResult::numerical) continue;  // a repaired basis: the next round's dual simplex goes on from it
     if (r != RunResult::done) return from_run(r);
     // Verify (on a fresh factorisation when the eta file is long); round-off
     // may have left a small infeasibility, which the next round removes.

@@ -17,8 +17,14 @@ RunResult run_primal(SimplexState& s, bool phase1) {
   const double ptol = s.opt.primal_tol, dtol = s.opt.dual_tol, htol = s.opt.harris_primal_tol;
   for (;;) {
     if (s.need_refactor) {
+      // A singular basis is repaired by swapping slacks in, which moves the
+      // displaced variables to bounds: x_B is no longer primal feasible, and
+      // phase 2 would go on from a point it cannot handle. The caller starts
+      // a dual round from the repaired basis instead.
+      const std::int64_t repairs = s.repairs;
       if (!s.refactor()) return RunResult::numerical;
       s.compute_primal();
+      if (!phase1 && s.repairs != repairs) return RunResult::numerical;
     }
     if (s.iteration_cap_reached()) return RunResult::iteration_limit;
     if (s.iterations % 32 == 0 && s.time_is_up()) return RunResult::time_limit;

@@ -201,6 +201,7 @@ bool SimplexState::install_basis(std::vector<VarStatus> wanted, const std::vecto
   if (unrepaired && weights && weights->size() <= dse.size())
     for (std::size_t i = 0; i < weights->size(); ++i) dse[i] = std::max(static_cast<double>((*weights)[i]), kMinEdgeWeight);
   if (!unrepaired) {
+    ++repairs;
     ++factorizations;
     cols.clear();
     for (int i = 0; i < m; ++i) cols.push_back(column(head[static_cast<std::size_t>(i)]));

@@ -81,6 +81,7 @@ class SimplexState {
   std::int64_t primal_iterations = 0;  // of those, by the primal simplex
   std::int64_t total_iterations = 0;
   std::int64_t factorizations = 0;
+  std::int64_t repairs = 0;          // install_basis calls that changed the wanted basis
   std::int64_t iteration_cap = -1;   // iterations allowed in this call, -1 none
   std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
   std::mt19937_64 rng;

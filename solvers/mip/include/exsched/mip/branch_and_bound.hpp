@@ -98,6 +98,7 @@ struct BnbStats {
   std::int64_t gomory_cuts = 0;     // of those, Gomory mixed-integer cuts (root)
   std::int64_t mir_cuts = 0;        // of those, c-MIR cuts (root)
   std::int64_t improvements = 0;
+  std::int64_t branch_gains = 0;     // child LPs whose value rose over the parent's (pseudocost observations > 0)
   int max_depth = 0;
   std::int64_t fixed_at_root = 0;   // columns fixed for good by reduced costs at the root
   std::int64_t rows_dropped_at_root = 0;  // rows those fixings made redundant (drop_implied_rows)
