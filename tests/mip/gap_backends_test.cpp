@@ -292,6 +292,12 @@ TEST(GapBackends, MirCutsKeepTheOptimum) {
   EXPECT_GE(generic_cuts_keep_the_optimum(62'000, {{"mir-cuts", "50"}}, "mir_cuts"), 20);
 }
 
+// Infeasible two-arc path cuts (on by default with time-flow only) cut off no
+// integer optimum, in either start-time model.
+TEST(GapBackends, PathCutsKeepTheOptimum) {
+  EXPECT_GE(generic_cuts_keep_the_optimum(65'000, {{"path-cuts", "on"}}, "path_cuts"), 10);
+}
+
 // The search options that change the tree but not the problem: visits
 // branched first, the tree's c-MIR rounds off, the rounding heuristic
 // without its ils polish. Each reaches the brute-force optimum.

@@ -129,6 +129,10 @@ class MipGapSolver final : public Solver {
                    "cuts so far) with the variable bounds of two-column rows (0: none)", 0, 100000});
       o.push_back({"plunge", T::boolean, "true", "depth-first plunging between best-bound picks"});
       o.push_back({"reliability", T::integer, "4", "observations before pseudocosts are trusted", 0, 1000});
+      o.push_back(OptionSpec::one_of("path-cuts", "auto",
+                                     "infeasible two-arc path cuts x_jk + sum_i x_ij <= y_j (i -> j -> k misses a "
+                                     "window; with cuts): on, off, or auto (on with the time-flow formulation)",
+                                     {"auto", "on", "off"}));
       o.push_back({"mir-in-tree", T::boolean, "true",
                    "c-MIR rounds also in the tree nodes that separate (node-cut-depth), from the root's bounds"});
       o.push_back({"polish", T::boolean, "true",
@@ -137,7 +141,10 @@ class MipGapSolver final : public Solver {
       o.push_back({"visits-first", T::boolean, "false",
                    "branch on the fractional visit (and reward piece) variables before any arc variable; false: "
                    "all alike, by fractionality and pseudocosts"});
-      o.push_back({"strong-branching", T::integer, "0", "unreliable candidates tried per node (reliability branching; 0: most fractional)", 0, 1000});
+      o.push_back({"strong-branching", T::integer, "-1",
+                   "unreliable candidates tried per node (reliability branching; 0: most fractional until the "
+                   "pseudocosts are reliable; -1: 5 with the time-flow formulation, else 0)",
+                   -1, 1000});
       o.push_back({"strong-branching-iterations", T::integer, "25", "dual simplex iterations per strong-branching trial", 1, 1000000});
       o.push_back({"strong-branching-depth", T::integer, "10", "tree depth up to which nodes strong-branch", 0, 100000});
       o.push_back(OptionSpec::one_of("factor", "auto", "basis LU: auto, dense (Eigen) or sparse (KLU)",
@@ -187,6 +194,7 @@ Result MipGapSolver::solve(const Problem& p, const SolveOptions& opt) {
   mip::BnbOptions bnb;
   bool cuts = true;
   bool polish = true;
+  bool path_cuts = true;
   mip::GapFormulation formulation = mip::GapFormulation::big_m;
   try {
     validate_params(name(), specs, opt.params);
@@ -210,7 +218,15 @@ Result MipGapSolver::solve(const Problem& p, const SolveOptions& opt) {
       bnb.reliability = static_cast<int>(param_int(specs, opt.params, "reliability"));
       bnb.priorities = param_bool(specs, opt.params, "visits-first");
       polish = param_bool(specs, opt.params, "polish");
-      bnb.strong_branching_candidates = static_cast<int>(param_int(specs, opt.params, "strong-branching"));
+      // Two defaults follow the formulation: on the small office gaps
+      // (big-M) path cuts and strong branching cost more than they save
+      // (docs/mip.md has the figures); time-flow is the model for the large
+      // windowed OPTW files, where both pay.
+      const bool tf = formulation == mip::GapFormulation::time_flow;
+      const std::string pc = param_text(specs, opt.params, "path-cuts");
+      path_cuts = pc == "on" || (pc == "auto" && tf);
+      const long long sb = param_int(specs, opt.params, "strong-branching");
+      bnb.strong_branching_candidates = static_cast<int>(sb >= 0 ? sb : tf ? 5 : 0);
       bnb.strong_branching_iterations = static_cast<int>(param_int(specs, opt.params, "strong-branching-iterations"));
       bnb.strong_branching_depth = static_cast<int>(param_int(specs, opt.params, "strong-branching-depth"));
       const std::string f = param_text(specs, opt.params, "factor");
@@ -287,6 +303,8 @@ Result MipGapSolver::solve(const Problem& p, const SolveOptions& opt) {
     // integral points (exactness when visits of zero duration share a site).
     seps.push_back(subtour.get());
     if (cuts) seps.push_back(clique.get());
+    auto path = model.make_path_separator();
+    if (cuts && path_cuts) seps.push_back(path.get());
     out = mip::branch_and_bound(model.mip(), bnb, seps, tree_heuristic.get(), start, &bs);
     res.stats["cuts"] = static_cast<double>(bs.cuts);
     res.stats["gomory_cuts"] = static_cast<double>(bs.gomory_cuts);
@@ -296,6 +314,10 @@ Result MipGapSolver::solve(const Problem& p, const SolveOptions& opt) {
     res.stats["max_depth"] = bs.max_depth;
     res.stats["fixed_at_root"] = static_cast<double>(bs.fixed_at_root);
     res.stats["branch_gains"] = static_cast<double>(bs.branch_gains);
+    for (const char* sep : {"subtour", "clique", "path"}) {
+      const auto it = bs.separator_cuts.find(sep);
+      res.stats[std::string(sep) + "_cuts"] = it == bs.separator_cuts.end() ? 0.0 : static_cast<double>(it->second);
+    }
     res.stats["rows_dropped_at_root"] = static_cast<double>(bs.rows_dropped_at_root);
   } else {
     mip::ReferenceOptions ro;

@@ -416,7 +416,11 @@ bool Search::cut_loop(int rounds, double& obj, bool root) {
     const bool mir = (root || opt_.mir_in_tree) && frac && opt_.mir_cuts > 0;
     if ((seps_.empty() && !gomory && !mir) || (frac && round >= rounds)) return true;
     cuts_.clear();
-    for (CutSeparator* s : seps_) s->separate(x, cuts_);
+    std::vector<std::size_t> sep_end;  // cuts_[sep_end[t-1], sep_end[t]) came from seps_[t]
+    for (CutSeparator* s : seps_) {
+      s->separate(x, cuts_);
+      sep_end.push_back(cuts_.size());
+    }
     const std::size_t model_cuts = cuts_.size();
     if (gomory) {
       detail::GomoryOptions g;
@@ -430,13 +434,18 @@ bool Search::cut_loop(int rounds, double& obj, bool root) {
       detail::mir_cuts(model_, lp_.model(), root_lb_, root_ub_, x, o, cuts_);
     }
     std::vector<LpSolver::Row> rows;
+    std::vector<std::int64_t> sep_added(seps_.size(), 0);
     for (std::size_t k = 0; k < cuts_.size(); ++k) {
       const Cut& c = cuts_[k];
       if (c.violation(x) <= 1e-6) continue;
       rows.push_back({c.lb, c.ub, c.entries});
+      if (k < model_cuts)
+        ++sep_added[static_cast<std::size_t>(std::upper_bound(sep_end.begin(), sep_end.end(), k) - sep_end.begin())];
       if (k >= model_cuts && k < gomory_end) ++stats_->gomory_cuts;
       if (k >= gomory_end) ++stats_->mir_cuts;
     }
+    for (std::size_t t = 0; t < seps_.size(); ++t)
+      if (sep_added[t] > 0) stats_->separator_cuts[seps_[t]->name()] += sep_added[t];
     const int added = static_cast<int>(rows.size());
     if (added == 0) return true;
     // At the root, the cuts of earlier rounds that are no longer binding

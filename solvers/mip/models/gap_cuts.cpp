@@ -200,6 +200,103 @@ class CliqueSeparator final : public CutSeparator {
   std::vector<std::vector<char>> conflict_;
 };
 
+// Infeasible two-arc paths: i -> j -> k with both arcs in the model, but
+// k (or the end) cannot be started in time after j when i comes first:
+//   max(e_j, e_i + s_ij) + s_jk > l_k.
+// Then at most one of the arcs is used, and since the arcs into j (out of j)
+// carry y_j together, for the out-arc (j, k) and the set I of such i
+//   x_jk + sum_{i in I} x_ij <= y_j,
+// and for the in-arc (i, j) and the set K of such k
+//   x_ij + sum_{k in K} x_jk <= y_j.
+// Valid for every formulation (only windows and separations are used); the
+// time-flow and big-M rows imply them at integral points but not in the
+// relaxation, where a visit's start can mix the times of several arcs.
+class PathSeparator final : public CutSeparator {
+ public:
+  explicit PathSeparator(const GapModel& g) : g_(g) {
+    const auto& nodes = g.nodes();
+    const auto& arcs = g.arcs();
+    const int k = static_cast<int>(nodes.size());
+    in_.assign(static_cast<std::size_t>(k), {});
+    out_.assign(static_cast<std::size_t>(k), {});
+    for (int a = 0; a < static_cast<int>(arcs.size()); ++a) {
+      const GapModel::Arc& arc = arcs[static_cast<std::size_t>(a)];
+      if (arc.to >= 0 && arc.from >= 0) in_[static_cast<std::size_t>(arc.to)].push_back(a);
+      if (arc.from >= 0) out_[static_cast<std::size_t>(arc.from)].push_back(a);
+    }
+    const double t_end = g.problem().robots[0].t_end;
+    conflict_out_.assign(arcs.size(), {});
+    conflict_in_.assign(arcs.size(), {});
+    std::vector<double> tj(arcs.size());
+    for (int j = 0; j < k; ++j) {
+      const GapModel::Node& nj = nodes[static_cast<std::size_t>(j)];
+      // The latest of j's earliest starts over its predecessors: an out-arc
+      // that even this start leaves in time conflicts with none of them
+      // (without binding windows, every arc: no pair is looked at).
+      double latest_start = nj.e;
+      for (int ai : in_[static_cast<std::size_t>(j)]) {
+        const int i = arcs[static_cast<std::size_t>(ai)].from;
+        tj[static_cast<std::size_t>(ai)] = std::max(nj.e, nodes[static_cast<std::size_t>(i)].e + g.separation(i, j));
+        latest_start = std::max(latest_start, tj[static_cast<std::size_t>(ai)]);
+      }
+      for (int ak : out_[static_cast<std::size_t>(j)]) {
+        const int to = arcs[static_cast<std::size_t>(ak)].to;
+        const double latest = to == GapModel::kEnd ? t_end : nodes[static_cast<std::size_t>(to)].l;
+        const double s_jk = g.separation(j, to);
+        if (latest_start + s_jk <= latest + 1e-9) continue;
+        for (int ai : in_[static_cast<std::size_t>(j)]) {
+          if (to == arcs[static_cast<std::size_t>(ai)].from) continue;  // a 2-cycle: the subtour cuts handle it
+          if (tj[static_cast<std::size_t>(ai)] + s_jk > latest + 1e-9) {
+            conflict_out_[static_cast<std::size_t>(ak)].push_back(ai);
+            conflict_in_[static_cast<std::size_t>(ai)].push_back(ak);
+          }
+        }
+      }
+    }
+    for (const auto& c : conflict_out_) any_ = any_ || !c.empty();
+  }
+  std::string name() const override { return "path"; }
+
+  void separate(const std::vector<double>& x, std::vector<Cut>& out) override {
+    if (!any_) return;
+    const auto& nodes = g_.nodes();
+    const auto& arcs = g_.arcs();
+    auto val = [&](int a) { return x[static_cast<std::size_t>(arcs[static_cast<std::size_t>(a)].col)]; };
+    std::vector<std::pair<double, Cut>> found;
+    auto consider = [&](int a, const std::vector<int>& others, int j) {
+      const double xa = val(a);
+      if (xa <= 1e-6 || others.empty()) return;
+      double lhs = xa;
+      for (int b : others) lhs += val(b);
+      const int ycol = nodes[static_cast<std::size_t>(j)].y_col;
+      const double viol = lhs - x[static_cast<std::size_t>(ycol)];
+      if (viol <= kMinViolation) return;
+      Cut c;
+      c.entries.push_back({arcs[static_cast<std::size_t>(a)].col, 1.0});
+      for (int b : others) c.entries.push_back({arcs[static_cast<std::size_t>(b)].col, 1.0});
+      c.entries.push_back({ycol, -1.0});
+      c.ub = 0.0;
+      found.push_back({viol, std::move(c)});
+    };
+    for (int a = 0; a < static_cast<int>(arcs.size()); ++a) {
+      const GapModel::Arc& arc = arcs[static_cast<std::size_t>(a)];
+      if (arc.from >= 0) consider(a, conflict_out_[static_cast<std::size_t>(a)], arc.from);
+      if (arc.to >= 0 && arc.from >= 0) consider(a, conflict_in_[static_cast<std::size_t>(a)], arc.to);
+    }
+    std::sort(found.begin(), found.end(), [](const auto& p, const auto& q) { return p.first > q.first; });
+    if (found.size() > kMaxCutsPerRound) found.resize(kMaxCutsPerRound);
+    for (auto& f : found) out.push_back(std::move(f.second));
+  }
+
+ private:
+  const GapModel& g_;
+  std::vector<std::vector<int>> in_, out_;
+  // Per arc: the arcs into its tail (conflict_out_) or out of its head
+  // (conflict_in_) that make an infeasible two-arc path with it.
+  std::vector<std::vector<int>> conflict_out_, conflict_in_;
+  bool any_ = false;
+};
+
 class RoundingHeuristic final : public PrimalHeuristic {
  public:
   explicit RoundingHeuristic(const GapModel& g) : g_(g) {}
@@ -298,6 +395,9 @@ std::unique_ptr<CutSeparator> GapModel::make_subtour_separator() const {
 }
 std::unique_ptr<CutSeparator> GapModel::make_clique_separator() const {
   return std::make_unique<CliqueSeparator>(*this);
+}
+std::unique_ptr<CutSeparator> GapModel::make_path_separator() const {
+  return std::make_unique<PathSeparator>(*this);
 }
 std::unique_ptr<PrimalHeuristic> GapModel::make_rounding_heuristic() const {
   return std::make_unique<RoundingHeuristic>(*this);

@@ -18,6 +18,7 @@
 //    and its proven bound.
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -97,6 +98,7 @@ struct BnbStats {
   std::int64_t cuts = 0;
   std::int64_t gomory_cuts = 0;     // of those, Gomory mixed-integer cuts (root)
   std::int64_t mir_cuts = 0;        // of those, c-MIR cuts (root)
+  std::map<std::string, std::int64_t> separator_cuts;  // of those, per CutSeparator::name()
   std::int64_t improvements = 0;
   std::int64_t branch_gains = 0;     // child LPs whose value rose over the parent's (pseudocost observations > 0)
   int max_depth = 0;

@@ -91,6 +91,9 @@ class GapModel {
   /// Clique cuts sum_{i in C} y_i <= 1 on the conflict graph: mutex groups
   /// joined with pairs of visits that no route can both contain.
   std::unique_ptr<CutSeparator> make_clique_separator() const;
+  /// Infeasible two-arc path cuts x_jk + sum_{i in I} x_ij <= y_j (and the
+  /// mirror for an in-arc): I are the i for which i -> j -> k misses k's window.
+  std::unique_ptr<CutSeparator> make_path_separator() const;
   /// Greedy route along the largest LP arc values, repaired for time windows.
   std::unique_ptr<PrimalHeuristic> make_rounding_heuristic() const;
 
