@@ -314,6 +314,8 @@ Result MipGapSolver::solve(const Problem& p, const SolveOptions& opt) {
     res.stats["max_depth"] = bs.max_depth;
     res.stats["fixed_at_root"] = static_cast<double>(bs.fixed_at_root);
     res.stats["branch_gains"] = static_cast<double>(bs.branch_gains);
+    res.stats["strong_branching_iterations"] = static_cast<double>(bs.strong_branching_iterations);
+    res.stats["primal_iterations"] = static_cast<double>(bs.primal_iterations);
     for (const char* sep : {"subtour", "clique", "path"}) {
       const auto it = bs.separator_cuts.find(sep);
       res.stats[std::string(sep) + "_cuts"] = it == bs.separator_cuts.end() ? 0.0 : static_cast<double>(it->second);

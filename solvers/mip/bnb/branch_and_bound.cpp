@@ -221,6 +221,8 @@ int Search::strong_branch(const std::vector<double>& x, double obj, std::vector<
         else lp_.set_col_bounds(j, lb, std::floor(x[k]));
         const LpStatus st = lp_.solve(remaining());
         stats_->lp_iterations += lp_.last_iterations();
+        stats_->strong_branching_iterations += lp_.last_iterations();
+        stats_->primal_iterations += lp_.last_primal_iterations();
         if (st == LpStatus::infeasible) infeasible[up] = true;
         else if (st == LpStatus::optimal || st == LpStatus::iteration_limit)
           pc_.observe(j, up == 1, f, lp_.objective() - obj);  // dual objective: a valid lower bound
@@ -381,11 +383,13 @@ bool Search::solve_lp(double& obj) {
   }
   LpStatus st = lp_.solve(remaining());
   stats_->lp_iterations += lp_.last_iterations();
+  stats_->primal_iterations += lp_.last_primal_iterations();
   if (st == LpStatus::numerical_error || st == LpStatus::iteration_limit) {
     // Start this LP over from the slack basis before giving up on it.
     lp_.reset_basis();
     st = lp_.solve(remaining());
     stats_->lp_iterations += lp_.last_iterations();
+    stats_->primal_iterations += lp_.last_primal_iterations();
   }
   switch (st) {
     case LpStatus::optimal:

@@ -95,6 +95,8 @@ struct BnbOptions {
 struct BnbStats {
   std::int64_t nodes = 0;
   std::int64_t lp_iterations = 0;
+  std::int64_t strong_branching_iterations = 0;  // of those, in strong-branching trials
+  std::int64_t primal_iterations = 0;   // of those, by the primal simplex (the cleanup after the dual)
   std::int64_t cuts = 0;
   std::int64_t gomory_cuts = 0;     // of those, Gomory mixed-integer cuts (root)
   std::int64_t mir_cuts = 0;        // of those, c-MIR cuts (root)
