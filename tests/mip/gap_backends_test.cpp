@@ -9,6 +9,7 @@
 #include <functional>
 #include <random>
 
+#include "exsched/mip/gap_model.hpp"
 #include "exsched/problem/check.hpp"
 #include "exsched/solvers/registry.hpp"
 #include "random_gap.hpp"
@@ -296,6 +297,64 @@ TEST(GapBackends, MirCutsKeepTheOptimum) {
 // integer optimum, in either start-time model.
 TEST(GapBackends, PathCutsKeepTheOptimum) {
   EXPECT_GE(generic_cuts_keep_the_optimum(65'000, {{"path-cuts", "on"}}, "path_cuts"), 10);
+}
+
+// Every path cut holds at every feasible route: on small windowed gaps, all
+// routes are enumerated (visits at their earliest starts), encoded as model
+// columns, and the path separator must return no cut for any of them.
+// (PathCutsKeepTheOptimum shows that the separator does cut LP points.)
+TEST(GapBackends, PathCutsHoldAtEveryFeasibleRoute) {
+  int routes = 0;
+  for (int k = 0; k < 40; ++k) {
+    GapShape g;
+    g.visits = 6 + k % 4;
+    g.mutex = k % 3 == 0;
+    g.windows = true;
+    g.traversals = false;
+    g.same_end = k % 2 == 0;
+    g.budget = 90.0 + 5.0 * (k % 8);
+    const Problem p = random_gap(66'000 + static_cast<std::uint64_t>(k), g);
+    SCOPED_TRACE(p.name);
+    for (const auto f : {mip::GapFormulation::big_m, mip::GapFormulation::time_flow}) {
+      const mip::GapModel model(p, f, false);
+      if (model.infeasible()) continue;
+      auto sep = model.make_path_separator();
+      const Robot& r = p.robots[0];
+      std::vector<std::vector<double>> points;
+      Route route;
+      std::vector<char> used(p.visits.size(), 0);
+      std::vector<int> groups;
+      std::function<void(SiteId, double)> dfs = [&](SiteId at, double t) {
+        if (t + p.t(at, r.end) <= r.t_end + 1e-9) {
+          Schedule sch;
+          sch.routes.push_back(route);
+          if (auto x = model.encode(sch)) points.push_back(std::move(*x));
+        }
+        for (std::size_t i = 0; i < p.visits.size(); ++i) {
+          const Visit& v = p.visits[i];
+          if (used[i] || (v.mutex >= 0 && std::find(groups.begin(), groups.end(), v.mutex) != groups.end())) continue;
+          const double start = std::max(v.window_open, t + p.t(at, v.from));
+          if (start > v.window_close + 1e-9 || start + v.duration > r.t_end + 1e-9) continue;
+          used[i] = 1;
+          groups.push_back(v.mutex);
+          route.visits.push_back({static_cast<VisitId>(i), start});
+          dfs(v.to, start + v.duration);
+          route.visits.pop_back();
+          groups.pop_back();
+          used[i] = 0;
+        }
+      };
+      dfs(r.start, r.t_begin);
+      ASSERT_FALSE(points.empty());
+      for (const auto& x : points) {
+        std::vector<Cut> cuts;
+        sep->separate(x, cuts);
+        EXPECT_TRUE(cuts.empty()) << "a path cut removes a feasible route";
+        ++routes;
+      }
+    }
+  }
+  EXPECT_GT(routes, 500);  // 780 routes in all
 }
 
 // The search options that change the tree but not the problem: visits

@@ -303,8 +303,11 @@ Result MipGapSolver::solve(const Problem& p, const SolveOptions& opt) {
     // integral points (exactness when visits of zero duration share a site).
     seps.push_back(subtour.get());
     if (cuts) seps.push_back(clique.get());
-    auto path = model.make_path_separator();
-    if (cuts && path_cuts) seps.push_back(path.get());
+    std::unique_ptr<mip::CutSeparator> path;
+    if (cuts && path_cuts) {
+      path = model.make_path_separator();
+      seps.push_back(path.get());
+    }
     out = mip::branch_and_bound(model.mip(), bnb, seps, tree_heuristic.get(), start, &bs);
     res.stats["cuts"] = static_cast<double>(bs.cuts);
     res.stats["gomory_cuts"] = static_cast<double>(bs.gomory_cuts);

@@ -155,6 +155,8 @@ class Search {
   double last_log_ = -1.0;
   double current_bound_ = -kInf;
   std::vector<Cut> cuts_;
+  std::vector<std::size_t> sep_end_;      // cut_loop: where each separator's cuts end in cuts_
+  std::vector<std::int64_t> sep_added_;   // cut_loop: cuts added per separator this round
 };
 
 bool Search::try_incumbent(std::vector<double> x) {
@@ -420,10 +422,10 @@ bool Search::cut_loop(int rounds, double& obj, bool root) {
     const bool mir = (root || opt_.mir_in_tree) && frac && opt_.mir_cuts > 0;
     if ((seps_.empty() && !gomory && !mir) || (frac && round >= rounds)) return true;
     cuts_.clear();
-    std::vector<std::size_t> sep_end;  // cuts_[sep_end[t-1], sep_end[t]) came from seps_[t]
+    sep_end_.clear();  // cuts_[sep_end_[t-1], sep_end_[t]) came from seps_[t]
     for (CutSeparator* s : seps_) {
       s->separate(x, cuts_);
-      sep_end.push_back(cuts_.size());
+      sep_end_.push_back(cuts_.size());
     }
     const std::size_t model_cuts = cuts_.size();
     if (gomory) {
@@ -438,18 +440,18 @@ bool Search::cut_loop(int rounds, double& obj, bool root) {
       detail::mir_cuts(model_, lp_.model(), root_lb_, root_ub_, x, o, cuts_);
     }
     std::vector<LpSolver::Row> rows;
-    std::vector<std::int64_t> sep_added(seps_.size(), 0);
+    sep_added_.assign(seps_.size(), 0);
     for (std::size_t k = 0; k < cuts_.size(); ++k) {
       const Cut& c = cuts_[k];
       if (c.violation(x) <= 1e-6) continue;
       rows.push_back({c.lb, c.ub, c.entries});
       if (k < model_cuts)
-        ++sep_added[static_cast<std::size_t>(std::upper_bound(sep_end.begin(), sep_end.end(), k) - sep_end.begin())];
+        ++sep_added_[static_cast<std::size_t>(std::upper_bound(sep_end_.begin(), sep_end_.end(), k) - sep_end_.begin())];
       if (k >= model_cuts && k < gomory_end) ++stats_->gomory_cuts;
       if (k >= gomory_end) ++stats_->mir_cuts;
     }
     for (std::size_t t = 0; t < seps_.size(); ++t)
-      if (sep_added[t] > 0) stats_->separator_cuts[seps_[t]->name()] += sep_added[t];
+      if (sep_added_[t] > 0) stats_->separator_cuts[seps_[t]->name()] += sep_added_[t];
     const int added = static_cast<int>(rows.size());
     if (added == 0) return true;
     // At the root, the cuts of earlier rounds that are no longer binding

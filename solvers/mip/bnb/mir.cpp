@@ -135,6 +135,10 @@ void mir_cuts(const MipModel& model, const LpModel& M, const std::vector<double>
   std::vector<std::pair<double, Cut>> found;
   std::unordered_set<std::size_t> seen;
   const CutLimits limits{opt.max_dynamism, opt.min_efficacy, -1};
+  // Buffers reused by every try (no allocation per aggregation).
+  std::vector<int> frac;       // integer columns strictly inside their bounds
+  std::vector<double> deltas;  // candidate divisors
+  Cut trial;
 
   // c-MIR on the current aggregation; returns the best cut's efficacy (0: none).
   auto try_cmir = [&](double beta, Cut& best_cut) -> double {
@@ -164,7 +168,7 @@ void mir_cuts(const MipModel& model, const LpModel& M, const std::vector<double>
     // coefficients tiny beside the largest go to the right-hand side.
     double gmax = 0.0;
     for (int k : ia.touched) gmax = std::max(gmax, std::abs(ia.v[static_cast<std::size_t>(k)]));
-    std::vector<int> frac;  // integer columns strictly inside their bounds
+    frac.clear();
     for (int k : ia.touched) {
       const auto ku = static_cast<std::size_t>(k);
       double& g = ia.v[ku];
@@ -187,7 +191,6 @@ void mir_cuts(const MipModel& model, const LpModel& M, const std::vector<double>
 
     // The cut for a divisor and the current complementation, in the
     // original columns as pi x >= pi0 (the MIR row negated).
-    Cut trial;
     auto eval = [&](double delta, Cut& cut) -> double {
       double b = beta0;
       for (int k : ia.touched) {
@@ -230,7 +233,7 @@ void mir_cuts(const MipModel& model, const LpModel& M, const std::vector<double>
     };
 
     // 3. Divisors: the |coefficients| of the columns inside their bounds.
-    std::vector<double> deltas;
+    deltas.clear();
     for (int k : frac) {
       const double d = std::abs(ia.v[static_cast<std::size_t>(k)]);
       if (d < 1e-6 || std::any_of(deltas.begin(), deltas.end(), [&](double e) { return std::abs(e - d) <= 1e-9 * d; }))
@@ -241,7 +244,7 @@ void mir_cuts(const MipModel& model, const LpModel& M, const std::vector<double>
     double best = 0.0, best_delta = 0.0;
     for (double d : deltas) {
       const double e = eval(d, trial);
-      if (e > best) best = e, best_delta = d, best_cut = trial;
+      if (e > best) best = e, best_delta = d, std::swap(best_cut, trial);
     }
     if (best == 0.0) return 0.0;
     // Then smaller divisors, each from the best so far (after a gain at /2
@@ -249,14 +252,14 @@ void mir_cuts(const MipModel& model, const LpModel& M, const std::vector<double>
     // divide the first best by 2, 4 and 8).
     for (double div : {2.0, 4.0, 8.0}) {
       const double e = eval(best_delta / div, trial);
-      if (e > best) best = e, best_delta /= div, best_cut = trial;
+      if (e > best) best = e, best_delta /= div, std::swap(best_cut, trial);
     }
     // 4. Flip the complementation of the columns inside their bounds.
     for (int k : frac) {
       const auto ku = static_cast<std::size_t>(k);
       comp[ku] = !comp[ku];
       const double e = eval(best_delta, trial);
-      if (e > best) best = e, best_cut = trial;
+      if (e > best) best = e, std::swap(best_cut, trial);
       else comp[ku] = !comp[ku];
     }
     return best;
