@@ -158,14 +158,16 @@ TEST(GapBackends, MipCbcGlpkAgreeOnOptwLikeInstancesUpTo20Visits) {
 // An oracle independent of the model: every visiting order by depth-first
 // search (earliest starts, windows, mutex groups, the end by t_end). The best
 // reward, or -1 when not even the empty schedule exists.
-double brute_force_optimum(const Problem& p) {
+// Calls fn(route, reward) for every feasible route of the gap (each visit at
+// its earliest start after the one before), the empty one included.
+void for_each_route(const Problem& p, const std::function<void(const Route&, double)>& fn) {
   const Robot& r = p.robots[0];
   const std::size_t n = p.visits.size();
   std::vector<char> used(n, 0);
   std::vector<int> groups;
-  double best = -1.0;
+  Route route;
   std::function<void(SiteId, double, double)> dfs = [&](SiteId at, double t, double reward) {
-    if (t + p.t(at, r.end) <= r.t_end + 1e-9) best = std::max(best, reward);
+    if (t + p.t(at, r.end) <= r.t_end + 1e-9) fn(route, reward);
     for (std::size_t i = 0; i < n; ++i) {
       const Visit& v = p.visits[i];
       if (used[i] || (v.mutex >= 0 && std::find(groups.begin(), groups.end(), v.mutex) != groups.end())) continue;
@@ -173,12 +175,19 @@ double brute_force_optimum(const Problem& p) {
       if (start > v.window_close + 1e-9 || start + v.duration > r.t_end + 1e-9) continue;
       used[i] = 1;
       groups.push_back(v.mutex);
+      route.visits.push_back({static_cast<VisitId>(i), start});
       dfs(v.to, start + v.duration, reward + v.reward.at(start));
+      route.visits.pop_back();
       groups.pop_back();
       used[i] = 0;
     }
   };
   dfs(r.start, r.t_begin, 0.0);
+}
+
+double brute_force_optimum(const Problem& p) {
+  double best = -1.0;
+  for_each_route(p, [&](const Route&, double reward) { best = std::max(best, reward); });
   return best;
 }
 
@@ -319,32 +328,12 @@ TEST(GapBackends, PathCutsHoldAtEveryFeasibleRoute) {
       const mip::GapModel model(p, f, false);
       if (model.infeasible()) continue;
       auto sep = model.make_path_separator();
-      const Robot& r = p.robots[0];
       std::vector<std::vector<double>> points;
-      Route route;
-      std::vector<char> used(p.visits.size(), 0);
-      std::vector<int> groups;
-      std::function<void(SiteId, double)> dfs = [&](SiteId at, double t) {
-        if (t + p.t(at, r.end) <= r.t_end + 1e-9) {
-          Schedule sch;
-          sch.routes.push_back(route);
-          if (auto x = model.encode(sch)) points.push_back(std::move(*x));
-        }
-        for (std::size_t i = 0; i < p.visits.size(); ++i) {
-          const Visit& v = p.visits[i];
-          if (used[i] || (v.mutex >= 0 && std::find(groups.begin(), groups.end(), v.mutex) != groups.end())) continue;
-          const double start = std::max(v.window_open, t + p.t(at, v.from));
-          if (start > v.window_close + 1e-9 || start + v.duration > r.t_end + 1e-9) continue;
-          used[i] = 1;
-          groups.push_back(v.mutex);
-          route.visits.push_back({static_cast<VisitId>(i), start});
-          dfs(v.to, start + v.duration);
-          route.visits.pop_back();
-          groups.pop_back();
-          used[i] = 0;
-        }
-      };
-      dfs(r.start, r.t_begin);
+      for_each_route(p, [&](const Route& route, double) {
+        Schedule sch;
+        sch.routes.push_back(route);
+        if (auto x = model.encode(sch)) points.push_back(std::move(*x));
+      });
       ASSERT_FALSE(points.empty());
       for (const auto& x : points) {
         std::vector<Cut> cuts;
