@@ -217,34 +217,33 @@ class PathSeparator final : public CutSeparator {
     const auto& nodes = g.nodes();
     const auto& arcs = g.arcs();
     const int k = static_cast<int>(nodes.size());
-    in_.assign(static_cast<std::size_t>(k), {});
-    out_.assign(static_cast<std::size_t>(k), {});
-    for (int a = 0; a < static_cast<int>(arcs.size()); ++a) {
-      const GapModel::Arc& arc = arcs[static_cast<std::size_t>(a)];
-      if (arc.to >= 0 && arc.from >= 0) in_[static_cast<std::size_t>(arc.to)].push_back(a);
-      if (arc.from >= 0) out_[static_cast<std::size_t>(arc.from)].push_back(a);
-    }
     const double t_end = g.problem().robots[0].t_end;
     conflict_out_.assign(arcs.size(), {});
     conflict_in_.assign(arcs.size(), {});
     std::vector<double> tj(arcs.size());
+    std::vector<int> in;  // j's in-arcs from visits
     for (int j = 0; j < k; ++j) {
       const GapModel::Node& nj = nodes[static_cast<std::size_t>(j)];
+      // The arcs from the start are left out: the start is no visit to
+      // conflict with (e_j already allows for it).
+      in.clear();
+      for (int ai : g.in_arcs(j))
+        if (arcs[static_cast<std::size_t>(ai)].from >= 0) in.push_back(ai);
       // The latest of j's earliest starts over its predecessors: an out-arc
       // that even this start leaves in time conflicts with none of them
       // (without binding windows, every arc: no pair is looked at).
       double latest_start = nj.e;
-      for (int ai : in_[static_cast<std::size_t>(j)]) {
+      for (int ai : in) {
         const int i = arcs[static_cast<std::size_t>(ai)].from;
         tj[static_cast<std::size_t>(ai)] = std::max(nj.e, nodes[static_cast<std::size_t>(i)].e + g.separation(i, j));
         latest_start = std::max(latest_start, tj[static_cast<std::size_t>(ai)]);
       }
-      for (int ak : out_[static_cast<std::size_t>(j)]) {
+      for (int ak : g.out_arcs(j)) {
         const int to = arcs[static_cast<std::size_t>(ak)].to;
         const double latest = to == GapModel::kEnd ? t_end : nodes[static_cast<std::size_t>(to)].l;
         const double s_jk = g.separation(j, to);
         if (latest_start + s_jk <= latest + 1e-9) continue;
-        for (int ai : in_[static_cast<std::size_t>(j)]) {
+        for (int ai : in) {
           if (to == arcs[static_cast<std::size_t>(ai)].from) continue;  // a 2-cycle: the subtour cuts handle it
           if (tj[static_cast<std::size_t>(ai)] + s_jk > latest + 1e-9) {
             conflict_out_[static_cast<std::size_t>(ak)].push_back(ai);
@@ -290,7 +289,6 @@ class PathSeparator final : public CutSeparator {
 
  private:
   const GapModel& g_;
-  std::vector<std::vector<int>> in_, out_;
   // Per arc: the arcs into its tail (conflict_out_) or out of its head
   // (conflict_in_) that make an infeasible two-arc path with it.
   std::vector<std::vector<int>> conflict_out_, conflict_in_;

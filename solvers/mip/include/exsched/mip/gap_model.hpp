@@ -120,6 +120,11 @@ class GapModel {
   static constexpr int kEnd = -2;
   const std::vector<Node>& nodes() const { return nodes_; }
   const std::vector<Arc>& arcs() const { return arcs_; }
+  /// Indices into arcs() of the arcs into (out of) kept visit i, in arc order;
+  /// the arcs from the start are among the in-arcs, those to the end among
+  /// the out-arcs.
+  const std::vector<int>& in_arcs(int i) const { return in_arcs_[static_cast<std::size_t>(i)]; }
+  const std::vector<int>& out_arcs(int i) const { return out_arcs_[static_cast<std::size_t>(i)]; }
   /// s_ij between two kept visits (or the start / end), as in the model
   /// (a table filled once the visits are chosen).
   double separation(int from, int to) const {
