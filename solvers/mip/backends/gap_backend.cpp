@@ -133,6 +133,9 @@ class MipGapSolver final : public Solver {
                                      "infeasible two-arc path cuts x_jk + sum_i x_ij <= y_j (i -> j -> k misses a "
                                      "window; with cuts): on, off, or auto (on with the time-flow formulation)",
                                      {"auto", "on", "off"}));
+      o.push_back({"path-cut-arcs", T::integer, "2",
+                   "longest infeasible path (in arcs) the path cuts look for: 2 = the two-arc cuts only; from 3, also "
+                   "x(P) <= y(inner visits of P) for minimal infeasible paths P of up to this many arcs", 2, 20});
       o.push_back({"mir-in-tree", T::boolean, "true",
                    "c-MIR rounds also in the tree nodes that separate (node-cut-depth), from the root's bounds"});
       o.push_back({"polish", T::boolean, "true",
@@ -195,6 +198,7 @@ Result MipGapSolver::solve(const Problem& p, const SolveOptions& opt) {
   bool cuts = true;
   bool polish = true;
   bool path_cuts = true;
+  int path_cut_arcs = 2;
   mip::GapFormulation formulation = mip::GapFormulation::big_m;
   try {
     validate_params(name(), specs, opt.params);
@@ -225,6 +229,7 @@ Result MipGapSolver::solve(const Problem& p, const SolveOptions& opt) {
       const bool tf = formulation == mip::GapFormulation::time_flow;
       const std::string pc = param_text(specs, opt.params, "path-cuts");
       path_cuts = pc == "on" || (pc == "auto" && tf);
+      path_cut_arcs = static_cast<int>(param_int(specs, opt.params, "path-cut-arcs"));
       const long long sb = param_int(specs, opt.params, "strong-branching");
       bnb.strong_branching_candidates = static_cast<int>(sb >= 0 ? sb : tf ? 5 : 0);
       bnb.strong_branching_iterations = static_cast<int>(param_int(specs, opt.params, "strong-branching-iterations"));
@@ -305,7 +310,7 @@ Result MipGapSolver::solve(const Problem& p, const SolveOptions& opt) {
     if (cuts) seps.push_back(clique.get());
     std::unique_ptr<mip::CutSeparator> path;
     if (cuts && path_cuts) {
-      path = model.make_path_separator();
+      path = model.make_path_separator(path_cut_arcs);
       seps.push_back(path.get());
     }
     out = mip::branch_and_bound(model.mip(), bnb, seps, tree_heuristic.get(), start, &bs);

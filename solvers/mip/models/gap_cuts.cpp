@@ -211,9 +211,21 @@ class CliqueSeparator final : public CutSeparator {
 // Valid for every formulation (only windows and separations are used); the
 // time-flow and big-M rows imply them at integral points but not in the
 // relaxation, where a visit's start can mix the times of several arcs.
+//
+// Longer paths (max_arcs >= 3): a path P = v_1 -> ... -> v_m of model arcs
+// that misses a window at earliest starts, while both of its sub-paths of
+// m - 2 arcs do not (a minimal infeasible path), gives
+//   x(P) <= sum_{t=2}^{m-1} y_{v_t}.
+// Valid: the arcs of P a route uses form sub-paths; one with a arcs that
+// does not hold both ends of P has at least a inner visits of P, all
+// visited; the whole of P cannot be used. Separated by a depth-first
+// search along the arcs with LP value, from each arc with x_a above the
+// violation threshold, that stops when the accumulated slack
+// sum (y_{v_t} - x_{v_t v_{t+1}}) leaves no violation. A non-minimal path's
+// cut is implied by a shorter one, so the search extends feasible paths only.
 class PathSeparator final : public CutSeparator {
  public:
-  explicit PathSeparator(const GapModel& g) : g_(g) {
+  PathSeparator(const GapModel& g, int max_arcs) : g_(g), max_arcs_(max_arcs) {
     const auto& nodes = g.nodes();
     const auto& arcs = g.arcs();
     const int k = static_cast<int>(nodes.size());
@@ -285,10 +297,95 @@ class PathSeparator final : public CutSeparator {
     std::sort(found.begin(), found.end(), [](const auto& p, const auto& q) { return p.first > q.first; });
     if (found.size() > kMaxCutsPerRound) found.resize(kMaxCutsPerRound);
     for (auto& f : found) out.push_back(std::move(f.second));
+    if (max_arcs_ >= 3) separate_long(x, out);
   }
 
  private:
+  // Earliest start of `to` after `from` started at t; kInf when to's window
+  // (the end's: the gap's end) is missed.
+  double next_start(int from, double t, int to) const {
+    const double s = t + g_.separation(from, to);
+    if (to == GapModel::kEnd) return s <= g_.problem().robots[0].t_end + 1e-9 ? s : kInf;
+    const GapModel::Node& n = g_.nodes()[static_cast<std::size_t>(to)];
+    const double start = std::max(n.e, s);
+    return start <= n.l + 1e-9 ? start : kInf;
+  }
+  double first_start(int v) const {
+    return v == GapModel::kStart ? g_.problem().robots[0].t_begin : g_.nodes()[static_cast<std::size_t>(v)].e;
+  }
+  // True when the path path_[from..] is feasible at earliest starts.
+  bool feasible_from(std::size_t from) const {
+    double t = first_start(path_[from]);
+    for (std::size_t q = from + 1; q < path_.size() && t < kInf; ++q) t = next_start(path_[q - 1], t, path_[q]);
+    return t < kInf;
+  }
+
+  void separate_long(const std::vector<double>& x, std::vector<Cut>& out) {
+    const auto& nodes = g_.nodes();
+    const auto& arcs = g_.arcs();
+    const int k = static_cast<int>(nodes.size());
+    auto xv = [&](int a) { return x[static_cast<std::size_t>(arcs[static_cast<std::size_t>(a)].col)]; };
+    auto yv = [&](int v) { return x[static_cast<std::size_t>(nodes[static_cast<std::size_t>(v)].y_col)]; };
+    long_found_.clear();
+    on_path_.assign(static_cast<std::size_t>(k), 0);
+    // Depth-first from node v at start time t; `room` = violation still possible.
+    std::function<void(int, double, double)> dfs = [&](int v, double t, double room) {
+      if (v == GapModel::kEnd || v < 0 || static_cast<int>(path_arcs_.size()) >= max_arcs_) return;
+      for (int a : g_.out_arcs(v)) {
+        const double xa = xv(a);
+        if (xa <= 1e-6) continue;
+        const int w = arcs[static_cast<std::size_t>(a)].to;
+        if (w >= 0 && on_path_[static_cast<std::size_t>(w)]) continue;
+        // v is inner once the path goes on: its slack y_v - x_a is spent.
+        const double r = room - (yv(v) - xa);
+        if (r <= kMinViolation) continue;
+        const double tw = next_start(v, t, w);
+        path_.push_back(w);
+        path_arcs_.push_back(a);
+        if (tw == kInf) {
+          // Infeasible; minimal when the path without its first node is feasible
+          // (the prefix is, by construction), and not one of the 2-arc cuts.
+          if (path_arcs_.size() >= 3 && feasible_from(1)) {
+            Cut c;
+            for (int b : path_arcs_) c.entries.push_back({arcs[static_cast<std::size_t>(b)].col, 1.0});
+            for (std::size_t q = 1; q + 1 < path_.size(); ++q)
+              c.entries.push_back({nodes[static_cast<std::size_t>(path_[q])].y_col, -1.0});
+            c.ub = 0.0;
+            long_found_.push_back({r, std::move(c)});
+          }
+        } else if (w >= 0) {
+          on_path_[static_cast<std::size_t>(w)] = 1;
+          dfs(w, tw, r);
+          on_path_[static_cast<std::size_t>(w)] = 0;
+        }
+        path_.pop_back();
+        path_arcs_.pop_back();
+      }
+    };
+    for (int a = 0; a < static_cast<int>(arcs.size()); ++a) {
+      const GapModel::Arc& arc = arcs[static_cast<std::size_t>(a)];
+      const double xa = xv(a);
+      if (xa <= kMinViolation || arc.to < 0) continue;
+      const double t1 = next_start(arc.from, first_start(arc.from), arc.to);
+      if (t1 == kInf) continue;  // the arc alone is infeasible: arc elimination's work
+      path_.assign({arc.from, arc.to});
+      path_arcs_.assign({a});
+      if (arc.from >= 0) on_path_[static_cast<std::size_t>(arc.from)] = 1;
+      on_path_[static_cast<std::size_t>(arc.to)] = 1;
+      dfs(arc.to, t1, xa);
+      if (arc.from >= 0) on_path_[static_cast<std::size_t>(arc.from)] = 0;
+      on_path_[static_cast<std::size_t>(arc.to)] = 0;
+    }
+    std::sort(long_found_.begin(), long_found_.end(), [](const auto& p, const auto& q) { return p.first > q.first; });
+    if (long_found_.size() > kMaxCutsPerRound) long_found_.resize(kMaxCutsPerRound);
+    for (auto& f : long_found_) out.push_back(std::move(f.second));
+  }
+
   const GapModel& g_;
+  const int max_arcs_;
+  std::vector<int> path_, path_arcs_;  // separate_long: the nodes and arcs of the current path
+  std::vector<char> on_path_;
+  std::vector<std::pair<double, Cut>> long_found_;
   // Per arc: the arcs into its tail (conflict_out_) or out of its head
   // (conflict_in_) that make an infeasible two-arc path with it.
   std::vector<std::vector<int>> conflict_out_, conflict_in_;
@@ -394,8 +491,8 @@ std::unique_ptr<CutSeparator> GapModel::make_subtour_separator() const {
 std::unique_ptr<CutSeparator> GapModel::make_clique_separator() const {
   return std::make_unique<CliqueSeparator>(*this);
 }
-std::unique_ptr<CutSeparator> GapModel::make_path_separator() const {
-  return std::make_unique<PathSeparator>(*this);
+std::unique_ptr<CutSeparator> GapModel::make_path_separator(int max_arcs) const {
+  return std::make_unique<PathSeparator>(*this, max_arcs);
 }
 std::unique_ptr<PrimalHeuristic> GapModel::make_rounding_heuristic() const {
   return std::make_unique<RoundingHeuristic>(*this);

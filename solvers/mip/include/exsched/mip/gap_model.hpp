@@ -93,7 +93,9 @@ class GapModel {
   std::unique_ptr<CutSeparator> make_clique_separator() const;
   /// Infeasible two-arc path cuts x_jk + sum_{i in I} x_ij <= y_j (and the
   /// mirror for an in-arc): I are the i for which i -> j -> k misses k's window.
-  std::unique_ptr<CutSeparator> make_path_separator() const;
+  /// With max_arcs >= 3 also minimal infeasible paths P of 3..max_arcs arcs:
+  /// x(P) <= y(inner visits of P).
+  std::unique_ptr<CutSeparator> make_path_separator(int max_arcs = 2) const;
   /// Greedy route along the largest LP arc values, repaired for time windows.
   std::unique_ptr<PrimalHeuristic> make_rounding_heuristic() const;
 
