@@ -2,7 +2,9 @@
 // basis, the re-solve agrees with a cold solve of the modified LP (and GLPK).
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
 #include <cmath>
+#include <random>
 
 #include "exsched/mip/lp_solver.hpp"
 #include "exsched/mip/reference.hpp"
@@ -247,6 +249,108 @@ TEST(LpWarm, InstalledBasisKeepsItsEdgeWeights) {
       EXPECT_GT(not_one, 0);  // the weights are not the slack basis' all-ones
     }
   }
+}
+
+// The exact weights ||e_i' B^-1||^2 of a basis, one per basic variable in
+// increasing variable order (the order of LpBasis::weights), from a dense
+// inverse of the basis matrix (structural columns of the model, unit
+// columns for the basic slacks; a column's sign does not change the norms).
+std::vector<double> dense_weights(const LpModel& lp, const LpBasis& b) {
+  const int m = lp.num_rows(), n = lp.num_cols();
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(m, n);
+  for (int i = 0; i < m; ++i)
+    for (const Entry& e : lp.row(i)) A(i, e.index) = e.value;
+  Eigen::MatrixXd B(m, m);
+  int k = 0;
+  for (int j = 0; j < n; ++j)
+    if (b.cols[static_cast<std::size_t>(j)] == VarStatus::basic) B.col(k++) = A.col(j);
+  for (int i = 0; i < m; ++i)
+    if (static_cast<std::size_t>(i) >= b.rows.size() || b.rows[static_cast<std::size_t>(i)] == VarStatus::basic)
+      B.col(k++) = Eigen::VectorXd::Unit(m, i);
+  EXPECT_EQ(k, m);
+  const Eigen::MatrixXd inv = B.fullPivLu().inverse();
+  std::vector<double> w;
+  for (int r = 0; r < m; ++r) w.push_back(inv.row(r).squaredNorm());
+  return w;
+}
+
+double worst_relative_error(const std::vector<float>& got, const std::vector<double>& want) {
+  EXPECT_EQ(got.size(), want.size());
+  double worst = 0.0;
+  for (std::size_t i = 0; i < std::min(got.size(), want.size()); ++i)
+    worst = std::max(worst, std::abs(static_cast<double>(got[i]) - want[i]) / std::max(1.0, want[i]));
+  return worst;
+}
+
+// Rows added to a solved LP (cuts through its optimum, several at once)
+// get their exact steepest-edge weights, 1 + ||B^-T a_B||^2 for a new row a
+// whose slack enters the basis, not 1: checked after the re-solve against
+// a dense inverse, and for a stored basis of the smaller LP installed into
+// the larger one (the rows beyond it). Both the bordered factorisation and
+// a fresh one (more rows than the border takes) are covered; so is
+// removing the rows again, binding ones included. With the option off the
+// same check fails (the weights of the new rows stay 1).
+TEST(LpWarm, AddedRowsGetExactEdgeWeights) {
+  int checked = 0, removed_binding = 0;
+  double worst_off = 0.0;
+  for (int k = 0; k < 30; ++k) {
+    for (const bool exact : {true, false}) {
+      std::mt19937_64 rng(900 + static_cast<std::uint64_t>(k));
+      const LpModel lp = random_lp(3500 + static_cast<std::uint64_t>(k), 10 + k, 15 + k, 0.3, LpFlavour::boxed);
+      LpOptions opt;
+      opt.exact_new_row_weights = exact;
+      LpSolver s(lp, opt);
+      if (s.solve() != LpStatus::optimal) continue;
+      const LpBasis before = s.basis();
+      // 3 rows (a border) or 20 (beyond kMaxBorderRows = 16: refactorised).
+      const int count = k % 2 ? 3 : 20;
+      std::vector<std::vector<Entry>> entries;
+      std::vector<double> ubs;
+      for (int c = 0; c < count; ++c) {
+        std::vector<Entry> row;
+        double act = 0.0;
+        for (int j = 0; j < s.num_cols(); ++j)
+          if (rng() % 2 == 0) {
+            const double a = std::uniform_real_distribution<double>(-3, 3)(rng);
+            row.push_back({j, a});
+            act += a * s.x()[static_cast<std::size_t>(j)];
+          }
+        if (row.empty()) continue;
+        entries.push_back(std::move(row));
+        ubs.push_back(act + (c % 4 == 0 ? -0.5 : 5.0));  // a quarter of them cut the optimum off
+      }
+      std::vector<LpSolver::Row> rows;
+      for (std::size_t c = 0; c < entries.size(); ++c) rows.push_back({-kInf, ubs[c], entries[c]});
+      s.add_rows(rows);
+      LpSolver installed(s.model(), opt);
+      installed.set_basis(before);
+      const double e_installed = worst_relative_error(installed.basis().weights, dense_weights(s.model(), installed.basis()));
+      if (s.solve() != LpStatus::optimal) continue;
+      const double e_solved = worst_relative_error(s.basis().weights, dense_weights(s.model(), s.basis()));
+      // Removing the rows again, the binding ones too (their slacks are
+      // pivoted in first, which the weights must follow).
+      std::vector<int> added;
+      int binding = 0;
+      for (int i = lp.num_rows(); i < s.num_rows(); ++i) {
+        added.push_back(i);
+        binding += s.basis().rows[static_cast<std::size_t>(i)] != VarStatus::basic;
+      }
+      s.remove_rows(added);
+      const double e_removed = worst_relative_error(s.basis().weights, dense_weights(s.model(), s.basis()));
+      if (exact) {
+        EXPECT_LE(e_installed, 1e-4) << "installed basis, LP " << k;
+        EXPECT_LE(e_solved, 1e-4) << "after the re-solve, LP " << k;
+        EXPECT_LE(e_removed, 1e-4) << "after removing " << binding << " binding rows, LP " << k;
+        ++checked;
+        removed_binding += binding > 0;
+      } else {
+        worst_off = std::max({worst_off, e_installed, e_solved});
+      }
+    }
+  }
+  EXPECT_GE(checked, 20);
+  EXPECT_GE(removed_binding, 5);
+  EXPECT_GT(worst_off, 0.1);  // the check sees the weights of 1
 }
 
 }  // namespace

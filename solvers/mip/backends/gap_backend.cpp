@@ -157,6 +157,9 @@ class MipGapSolver final : public Solver {
                                      "weights: one FTRAN less per iteration, usually more iterations)",
                                      {"dse", "devex"}));
       o.push_back({"lp-perturb", T::boolean, "true", "random cost perturbation in every LP solve (against dual degeneracy)"});
+      o.push_back({"lp-exact-row-weights", T::boolean, "true",
+                   "exact dual steepest-edge weights for rows added to the LP (cuts) and after removing binding rows "
+                   "(one BTRAN per row); false: 1, as before session 9"});
       o.push_back({"lp-primal-tol", T::real, "1e-6",
                    "primal feasibility tolerance of the LPs (a basic variable counts as infeasible beyond it; "
                    "incumbents are accepted within max(1e-6, twice it))",
@@ -240,6 +243,7 @@ Result MipGapSolver::solve(const Problem& p, const SolveOptions& opt) {
       bnb.lp.devex_pricing = param_text(specs, opt.params, "pricing") == "devex";
       bnb.lp.perturb = param_bool(specs, opt.params, "lp-perturb");
       bnb.lp.primal_tol = param_real(specs, opt.params, "lp-primal-tol");
+      bnb.lp.exact_new_row_weights = param_bool(specs, opt.params, "lp-exact-row-weights");
       bnb.drop_implied_rows = param_bool(specs, opt.params, "drop-implied-rows");
       bnb.drop_implied_rows_share = param_real(specs, opt.params, "drop-rows-share");
     }

@@ -291,6 +291,8 @@ int LpSolver::add_rows(std::span<const Row> rows) {
   for (int r = 0; r < s.m; ++r) s.pos[static_cast<std::size_t>(s.head[static_cast<std::size_t>(r)])] = r;
   s.d.assign(static_cast<std::size_t>(s.total()), 0.0);
   s.need_refactor = !extend;
+  if (extend) s.exact_weights_from(first);
+  else s.weights_pending_from = s.weights_pending_from < 0 ? first : std::min(s.weights_pending_from, first);
   return first;
 }
 
@@ -299,6 +301,8 @@ void LpSolver::remove_rows(std::vector<int> rows) {
   std::sort(rows.begin(), rows.end());
   rows.erase(std::unique(rows.begin(), rows.end()), rows.end());
   if (rows.empty()) return;
+  // Positions move: rows still waiting for exact weights keep theirs.
+  s.weights_pending_from = -1;
   std::vector<char> drop(static_cast<std::size_t>(s.m), 0);
   for (int r : rows) {
     if (r < 0 || r >= s.m) throw std::invalid_argument("LpSolver::remove_rows: row index out of range");
@@ -311,6 +315,7 @@ void LpSolver::remove_rows(std::vector<int> rows) {
   // the rows) is needed. The leaving variable is one with the largest |alpha|
   // in its position, a fixed one when its |alpha| is within a factor 100 (it
   // leaves at its only value, so x moves less).
+  int pivots = 0;  // slacks pivoted in (these pivots do not update the edge weights)
   if (!s.need_refactor || s.refactor()) {
     std::vector<double> alpha(static_cast<std::size_t>(s.m));
     for (int r : rows) {
@@ -335,6 +340,7 @@ void LpSolver::remove_rows(std::vector<int> rows) {
       const auto v = static_cast<std::size_t>(s.head[static_cast<std::size_t>(p)]);
       // The true bounds: fixings since the last solve are not in the work bounds yet.
       s.pivot(p, q, alpha, detail::nearest_bound_status(s.x[v], s.lb[v], s.ub[v]));
+      ++pivots;
     }
   }
   LpModel kept;
@@ -357,6 +363,10 @@ void LpSolver::remove_rows(std::vector<int> rows) {
   s.x = std::move(x);
   s.d.assign(static_cast<std::size_t>(s.total()), 0.0);
   s.install_basis(std::move(st), &weights);
+  // Removing rows whose slacks were basic leaves the other weights exact (the
+  // rows of B^-1 of the kept positions do not change); the pivots above
+  // changed them: all are computed again.
+  if (pivots > 0) s.exact_weights_from(0);
 }
 
 LpBasis LpSolver::basis() const {
@@ -401,6 +411,8 @@ LpStatus LpSolver::solve(double time_limit_s) {
   if (s.need_refactor && !s.refactor()) {
     im.status = LpStatus::numerical_error;
   } else {
+    if (s.weights_pending_from >= 0) s.exact_weights_from(s.weights_pending_from);
+    s.weights_pending_from = -1;
     s.compute_primal();
     im.status = im.run_phases();
   }

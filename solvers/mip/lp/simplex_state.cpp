@@ -198,6 +198,7 @@ bool SimplexState::install_basis(std::vector<VarStatus> wanted, const std::vecto
   dse.assign(static_cast<std::size_t>(m), 1.0);
   const bool unrepaired = static_cast<int>(cand.size()) == m && new_head == cand;
   // head = cand in increasing variable order: the i-th weight is position i's.
+  weights_pending_from = -1;
   if (unrepaired && weights && weights->size() <= dse.size())
     for (std::size_t i = 0; i < weights->size(); ++i) dse[i] = std::max(static_cast<double>((*weights)[i]), kMinEdgeWeight);
   if (!unrepaired) {
@@ -208,7 +209,23 @@ bool SimplexState::install_basis(std::vector<VarStatus> wanted, const std::vecto
     if (!factor.factor(m, cols, opt.factor, opt.dense_limit)) return false;
   }
   need_refactor = false;
+  // Rows added after the weights were stored hold the last positions (their
+  // slacks have the highest indices).
+  if (unrepaired && weights && weights->size() < dse.size()) exact_weights_from(static_cast<int>(weights->size()));
   return true;
+}
+
+void SimplexState::exact_weights_from(int from) {
+  if (!opt.exact_new_row_weights || need_refactor || opt.devex_pricing) return;
+  std::vector<double> rho(static_cast<std::size_t>(m));
+  for (int i = std::max(from, 0); i < m; ++i) {
+    std::fill(rho.begin(), rho.end(), 0.0);
+    rho[static_cast<std::size_t>(i)] = 1.0;
+    factor.btran(rho);
+    double w = 0.0;
+    for (double v : rho) w += v * v;
+    dse[static_cast<std::size_t>(i)] = std::max(w, kMinEdgeWeight);
+  }
 }
 
 std::vector<float> SimplexState::basic_weights(const std::vector<char>* dropped) const {

@@ -108,6 +108,13 @@ class SimplexState {
   /// variables in increasing variable order (at most m); used when the basis
   /// is installed unrepaired, the rest (and a repaired basis) get 1.
   bool install_basis(std::vector<VarStatus> wanted, const std::vector<float>* weights = nullptr);
+  /// The exact dual steepest-edge weights ||e_i' B^-1||^2 of positions
+  /// [from, m) (one BTRAN each), when opt.exact_new_row_weights; needs a
+  /// valid factorisation. Otherwise they stay as they are.
+  void exact_weights_from(int from);
+  /// Positions from here on hold rows whose weights are still to be computed
+  /// (exact_weights_from after the next factorisation); -1: none.
+  int weights_pending_from = -1;
   /// The weights of the basic variables in increasing variable order (the
   /// order install_basis() reads them in), leaving out the slacks of the rows
   /// flagged in `dropped` (size m) when given.

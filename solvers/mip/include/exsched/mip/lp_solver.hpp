@@ -71,6 +71,9 @@ struct LpOptions {
   bool perturb = true;            // random cost perturbation against dual degeneracy
   bool devex_pricing = false;     // approximate (Devex-like) dual weights instead of steepest edge:
                                   // one FTRAN less per iteration, usually more iterations
+  bool exact_new_row_weights = true;  // the steepest-edge weight of a row added to (or beyond a
+                                      // stored) basis is computed, ||e_i' B^-1||^2 (one BTRAN per
+                                      // row), instead of 1
   std::uint64_t seed = 1;         // of the perturbation (std::mt19937_64)
 };
 
