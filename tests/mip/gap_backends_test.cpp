@@ -292,6 +292,15 @@ int generic_cuts_keep_the_optimum(std::uint64_t seed_base, const Params& params,
   return with_cuts;
 }
 
+// The LP objective cutoff (on by default) prunes nodes and fixes
+// strong-branching sides without losing the optimum; with strong branching
+// on (so that its sides are cut off too), and without primal start (so that
+// incumbents change during the search, and the cutoff with them).
+TEST(GapBackends, LpCutoffKeepsTheOptimum) {
+  EXPECT_GE(generic_cuts_keep_the_optimum(68'000, {{"lp-cutoff", "true"}, {"strong-branching", "5"}}, "lp_cutoffs"), 5);
+  EXPECT_EQ(generic_cuts_keep_the_optimum(68'000, {{"lp-cutoff", "false"}}, "lp_cutoffs"), 0);
+}
+
 // Gomory mixed-integer cuts (off by default) cut off no integer optimum.
 TEST(GapBackends, GomoryCutsKeepTheOptimum) {
   EXPECT_GE(generic_cuts_keep_the_optimum(61'000, {{"gomory-cuts", "50"}, {"mir-cuts", "0"}}, "gomory_cuts"), 20);
@@ -439,7 +448,7 @@ TEST(GapBackends, LongPathCutsCutEveryInfeasiblePath) {
 // without its ils polish. Each reaches the brute-force optimum.
 TEST(GapBackends, SearchOptionsKeepTheOptimum) {
   const Params variants[] = {{{"visits-first", "true"}}, {{"mir-in-tree", "false"}}, {{"polish", "false"}},
-                             {{"strong-branching", "5"}}};
+                             {{"strong-branching", "5"}}, {{"lp-exact-row-weights", "false"}}};
   for (const Params& v : variants)
     EXPECT_GE(generic_cuts_keep_the_optimum(63'000, v, "nodes"), 1) << v.begin()->first;
 }

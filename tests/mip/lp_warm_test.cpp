@@ -353,5 +353,53 @@ TEST(LpWarm, AddedRowsGetExactEdgeWeights) {
   EXPECT_GT(worst_off, 0.1);  // the check sees the weights of 1
 }
 
+// The objective cutoff: a re-solve after a bound change stops with status
+// cutoff when its optimum lies above the cutoff, and the bound it reports
+// lies between the cutoff and the true optimum (a valid proof); with the
+// cutoff above the optimum the solve ends optimal at the same value.
+TEST(LpWarm, ObjectiveCutoffStopsWithAValidBound) {
+  int cut = 0, solved = 0;
+  for (int k = 0; k < 60; ++k) {
+    const LpModel lp = random_lp(3700 + static_cast<std::uint64_t>(k), 12 + k % 30, 18 + k % 40, 0.3, LpFlavour::boxed);
+    LpSolver a(lp);
+    if (a.solve() != LpStatus::optimal) continue;
+    // Push the basic column farthest inside its bounds to one end (as a branching would).
+    int pick = -1;
+    double far = 0.0;
+    for (int j = 0; j < lp.num_cols(); ++j) {
+      const double x = a.x()[static_cast<std::size_t>(j)], l = lp.col_lb(j), u = lp.col_ub(j);
+      if (std::min(x - l, u - x) > far) far = std::min(x - l, u - x), pick = j;
+    }
+    if (pick < 0) continue;
+    const double xp = a.x()[static_cast<std::size_t>(pick)];
+    const double nl = xp - lp.col_lb(pick) < lp.col_ub(pick) - xp ? lp.col_ub(pick) : lp.col_lb(pick);
+    LpModel child = lp;
+    child.set_col_bounds(pick, nl, nl);
+    LpSolver ref(child);
+    if (ref.solve() != LpStatus::optimal) continue;
+    const double z = ref.objective(), z0 = a.objective();
+    if (!(z > z0 + 1e-3)) continue;
+    for (const bool below : {true, false}) {
+      LpSolver s(lp);
+      ASSERT_EQ(s.solve(), LpStatus::optimal);
+      s.set_col_bounds(pick, nl, nl);
+      const double c = below ? z0 + 0.25 * (z - z0) : z + 1e-3 * (1.0 + std::abs(z));
+      s.set_objective_cutoff(c);
+      const LpStatus st = s.solve();
+      if (below && st == LpStatus::cutoff) {
+        EXPECT_GT(s.objective(), c) << "LP " << k;
+        EXPECT_LE(s.objective(), z + 1e-7 * (1.0 + std::abs(z))) << "LP " << k << ": the bound exceeds the optimum";
+        ++cut;
+      } else {
+        ASSERT_EQ(st, LpStatus::optimal) << "LP " << k << (below ? " (cutoff below)" : " (cutoff above)");
+        EXPECT_TRUE(close(s.objective(), z)) << "LP " << k;
+        solved += !below;
+      }
+    }
+  }
+  EXPECT_GE(cut, 10);
+  EXPECT_GE(solved, 10);
+}
+
 }  // namespace
 }  // namespace exsched::mip

@@ -157,6 +157,10 @@ class MipGapSolver final : public Solver {
                                      "weights: one FTRAN less per iteration, usually more iterations)",
                                      {"dse", "devex"}));
       o.push_back({"lp-perturb", T::boolean, "true", "random cost perturbation in every LP solve (against dual degeneracy)"});
+      o.push_back({"lp-cutoff", T::boolean, "true",
+                   "node LPs stop as soon as the dual simplex proves them above the incumbent (the Lagrangian bound "
+                   "of its duals, every 4 iterations): those nodes are pruned, and such a strong-branching side fixes "
+                   "the column the other way"});
       o.push_back({"lp-exact-row-weights", T::boolean, "true",
                    "exact dual steepest-edge weights for rows added to the LP (cuts) and after removing binding rows "
                    "(one BTRAN per row); false: 1, as before session 9"});
@@ -244,6 +248,7 @@ Result MipGapSolver::solve(const Problem& p, const SolveOptions& opt) {
       bnb.lp.perturb = param_bool(specs, opt.params, "lp-perturb");
       bnb.lp.primal_tol = param_real(specs, opt.params, "lp-primal-tol");
       bnb.lp.exact_new_row_weights = param_bool(specs, opt.params, "lp-exact-row-weights");
+      bnb.lp_cutoff = param_bool(specs, opt.params, "lp-cutoff");
       bnb.drop_implied_rows = param_bool(specs, opt.params, "drop-implied-rows");
       bnb.drop_implied_rows_share = param_real(specs, opt.params, "drop-rows-share");
     }
@@ -326,6 +331,7 @@ Result MipGapSolver::solve(const Problem& p, const SolveOptions& opt) {
     res.stats["max_depth"] = bs.max_depth;
     res.stats["fixed_at_root"] = static_cast<double>(bs.fixed_at_root);
     res.stats["branch_gains"] = static_cast<double>(bs.branch_gains);
+    res.stats["lp_cutoffs"] = static_cast<double>(bs.lp_cutoffs);
     res.stats["strong_branching_iterations"] = static_cast<double>(bs.strong_branching_iterations);
     res.stats["primal_iterations"] = static_cast<double>(bs.primal_iterations);
     for (const char* sep : {"subtour", "clique", "path"}) {

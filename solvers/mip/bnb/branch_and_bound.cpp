@@ -114,6 +114,8 @@ class Search {
     return off + step_ * std::ceil((b - off) / step_ - 1e-6);
   }
   bool try_incumbent(std::vector<double> x);
+  // The LP's objective cutoff: the largest value prunable() does not accept.
+  void update_cutoff();
   std::vector<BoundChange> reduced_cost_fixings(double obj) const;
   // After the root's fixings: rows that the root bounds imply are dropped
   // from the LP, and a row left with one column that is not fixed becomes
@@ -177,9 +179,18 @@ bool Search::try_incumbent(std::vector<double> x) {
   has_inc_ = true;
   inc_obj_ = obj;
   inc_x_ = std::move(x);
+  update_cutoff();
   ++stats_->improvements;
   stats_->trajectory.emplace_back(elapsed(), obj);
   return true;
+}
+
+void Search::update_cutoff() {
+  if (!opt_.lp_cutoff || !has_inc_) return;
+  // prunable(b): b >= inc - gap - 1e-9, or (with a step) b > inc - step + 1e-6.
+  double c = inc_obj_ - opt_.relative_gap * std::max(1.0, std::abs(inc_obj_)) - 1e-9;
+  if (step_ > 0.0) c = std::min(c, inc_obj_ - step_ + 1e-6);
+  lp_.set_objective_cutoff(c);
 }
 
 // Reliability branching: the unreliable candidates (most fractional first,
@@ -225,7 +236,8 @@ int Search::strong_branch(const std::vector<double>& x, double obj, std::vector<
         stats_->lp_iterations += lp_.last_iterations();
         stats_->strong_branching_iterations += lp_.last_iterations();
         stats_->primal_iterations += lp_.last_primal_iterations();
-        if (st == LpStatus::infeasible) infeasible[up] = true;
+        if (st == LpStatus::cutoff) ++stats_->lp_cutoffs;
+        if (st == LpStatus::infeasible || st == LpStatus::cutoff) infeasible[up] = true;  // no improving solution there
         else if (st == LpStatus::optimal || st == LpStatus::iteration_limit)
           pc_.observe(j, up == 1, f, lp_.objective() - obj);  // dual objective: a valid lower bound
         lp_.set_col_bounds(j, lb, ub);
@@ -393,11 +405,23 @@ bool Search::solve_lp(double& obj) {
     stats_->lp_iterations += lp_.last_iterations();
     stats_->primal_iterations += lp_.last_primal_iterations();
   }
+  if (st == LpStatus::cutoff) {
+    obj = lp_.objective();  // the dual bound that stopped it
+    ++stats_->lp_cutoffs;
+    if (prunable(obj)) return false;
+    // (Not expected: the cutoff is what prunable() accepts.) Solve it out.
+    lp_.set_objective_cutoff(kInf);
+    st = lp_.solve(remaining());
+    stats_->lp_iterations += lp_.last_iterations();
+    stats_->primal_iterations += lp_.last_primal_iterations();
+    update_cutoff();
+  }
   switch (st) {
     case LpStatus::optimal:
       obj = lp_.objective();
       return !prunable(obj);
     case LpStatus::infeasible:
+    case LpStatus::cutoff:
       return false;
     case LpStatus::time_limit:
       stop_ = MipStatus::time_limit;
@@ -539,7 +563,7 @@ MipResult Search::run(const std::optional<std::vector<double>>& start, BnbStats&
     // The gain over the parent's LP value (cur->bound until now) feeds the
     // pseudocosts; then the node's LP value bounds its subtree (kept if a
     // limit stops us here).
-    if (lp_.status() == LpStatus::optimal && cur->branch_col >= 0) {
+    if ((lp_.status() == LpStatus::optimal || lp_.status() == LpStatus::cutoff) && cur->branch_col >= 0) {
       pc_.observe(cur->branch_col, cur->branch_up, cur->branch_frac, obj - cur->bound);
       if (obj > cur->bound) ++stats.branch_gains;
     }

@@ -54,6 +54,15 @@ RunResult run_dual(SimplexState& s) {
     }
     if (s.iteration_cap_reached()) return RunResult::iteration_limit;
     if (s.iterations % 32 == 0 && s.time_is_up()) return RunResult::time_limit;
+    // The objective cutoff: a margin above the bound against the round-off
+    // in the updated reduced costs.
+    if (s.cutoff_active && s.iterations % 4 == 0) {
+      const double b = s.lagrangian_bound();
+      if (b > s.cutoff + 1e-7 * (1.0 + std::abs(s.cutoff))) {
+        s.cutoff_bound = b;
+        return RunResult::cutoff;
+      }
+    }
 
     // Pricing: the basic variable with the largest infeasibility^2 / weight.
     int r = -1;

@@ -29,6 +29,7 @@ const char* to_string(LpStatus s) {
     case LpStatus::iteration_limit: return "iteration_limit";
     case LpStatus::time_limit: return "time_limit";
     case LpStatus::numerical_error: return "numerical_error";
+    case LpStatus::cutoff: return "cutoff";
   }
   return "?";
 }
@@ -53,6 +54,7 @@ LpStatus from_run(RunResult r) {
     case RunResult::unbounded: return LpStatus::unbounded;
     case RunResult::iteration_limit: return LpStatus::iteration_limit;
     case RunResult::time_limit: return LpStatus::time_limit;
+    case RunResult::cutoff: return LpStatus::cutoff;
     default: return LpStatus::numerical_error;
   }
 }
@@ -167,7 +169,9 @@ LpStatus LpSolver::Impl::run_phases() {
       s.compute_dual();
       s.repair_dual(true);
     }
+    s.cutoff_active = std::isfinite(s.cutoff);
     RunResult r = detail::run_dual(s);
+    s.cutoff_active = false;
     if (r != RunResult::done) {
       if (r == RunResult::infeasible) return LpStatus::infeasible;
       if (r == RunResult::numerical) {
@@ -396,6 +400,7 @@ LpStatus LpSolver::solve(double time_limit_s) {
   auto& s = im.s;
   s.iterations = 0;
   s.primal_iterations = 0;
+  s.fixed_sums_valid = false;
   s.iteration_cap = s.opt.iteration_limit;
   if (im.call_iteration_limit >= 0 &&
       (s.iteration_cap < 0 || im.call_iteration_limit < s.iteration_cap))
@@ -422,6 +427,7 @@ LpStatus LpSolver::solve(double time_limit_s) {
   im.last_iterations = s.iterations;
   im.last_primal_iterations = s.primal_iterations;
   im.publish();
+  if (im.status == LpStatus::cutoff) im.objective = s.cutoff_bound;
   return im.status;
 }
 
@@ -441,6 +447,7 @@ bool LpSolver::tableau_row(int j, std::vector<double>& row) const {
 
 LpStatus LpSolver::status() const { return impl_->status; }
 void LpSolver::set_iteration_limit(std::int64_t limit) { impl_->call_iteration_limit = limit; }
+void LpSolver::set_objective_cutoff(double c) { impl_->s.cutoff = c; }
 double LpSolver::objective() const { return impl_->objective; }
 std::span<const double> LpSolver::x() const { return impl_->xcol; }
 std::span<const double> LpSolver::row_activity() const { return impl_->act; }

@@ -338,6 +338,42 @@ void SimplexState::pivot(int r, int q, const std::vector<double>& alpha, VarStat
     need_refactor = true;
 }
 
+double SimplexState::lagrangian_bound() {
+  if (!fixed_sums_valid) {
+    fixed_cost = 0.0;
+    fixed_rhs.assign(static_cast<std::size_t>(m), 0.0);
+    for (int j = 0; j < n; ++j)
+      if (is_fixed(j)) {
+        const auto k = static_cast<std::size_t>(j);
+        fixed_cost += cost[k] * lb[k];
+        if (lb[k] != 0.0) add_column(j, lb[k], fixed_rhs);
+      }
+    fixed_sums_valid = true;
+  }
+  double b = model.offset() + fixed_cost;
+  // Slacks: the true reduced cost of slack i is y_i = d_i - work_cost_i (basic: d_i = 0).
+  for (int i = 0; i < m; ++i) {
+    const auto k = static_cast<std::size_t>(n + i);
+    const double y = (pos[k] >= 0 ? 0.0 : d[k]) - work_cost[k];
+    b -= y * fixed_rhs[static_cast<std::size_t>(i)];
+    if (y == 0.0) continue;
+    const double bound = y > 0.0 ? lb[k] : ub[k];
+    if (!std::isfinite(bound)) return -kInf;
+    b += y * bound;
+  }
+  for (int j = 0; j < n; ++j) {
+    const auto k = static_cast<std::size_t>(j);
+    if (is_fixed(j)) continue;
+    const double shift = work_cost[k] - cost[k];
+    const double dj = pos[k] >= 0 ? -shift : d[k] - shift;
+    if (dj == 0.0) continue;
+    const double bound = dj > 0.0 ? lb[k] : ub[k];
+    if (!std::isfinite(bound)) return -kInf;
+    b += dj * bound;
+  }
+  return b;
+}
+
 double SimplexState::true_objective() const {
   double s = model.offset();
   for (int j = 0; j < n; ++j) s += cost[static_cast<std::size_t>(j)] * x[static_cast<std::size_t>(j)];

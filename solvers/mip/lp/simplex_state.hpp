@@ -32,7 +32,7 @@ inline VarStatus nearest_bound_status(double x, double lb, double ub) {
 inline constexpr double kMinEdgeWeight = 1e-6;
 
 /// How a simplex run (one phase) ended.
-enum class RunResult { done, infeasible, unbounded, iteration_limit, time_limit, numerical };
+enum class RunResult { done, infeasible, unbounded, iteration_limit, time_limit, numerical, cutoff };
 
 class SimplexState {
  public:
@@ -145,6 +145,21 @@ class SimplexState {
   /// Checks limits every few iterations.
   bool time_is_up() const { return std::chrono::steady_clock::now() >= deadline; }
   bool iteration_cap_reached() const { return iteration_cap >= 0 && iterations >= iteration_cap; }
+  /// The Lagrangian bound offset + sum_j min(d_j l_j, d_j u_j) over every
+  /// variable, with d the reduced costs of the current duals y for the true
+  /// costs: a valid lower bound on the LP (true costs, true bounds) for any
+  /// y; -inf when an infinite bound meets a reduced cost of its sign. y is
+  /// read off the slacks' reduced costs (slack i has column -e_i:
+  /// d_i = work_cost_i + y_i); the columns fixed by their bounds, whose d the
+  /// dual simplex does not update, contribute (cost_j - a_j' y) l_j from
+  /// fixed_cost / fixed_rhs, computed once per solve.
+  double lagrangian_bound();
+  bool fixed_sums_valid = false;  // reset by every solve
+  double fixed_cost = 0.0;        // sum over fixed columns of cost_j l_j
+  std::vector<double> fixed_rhs;  // sum over fixed columns of a_j l_j
+  double cutoff = kInf;        // run_dual returns cutoff once lagrangian_bound() > this
+  bool cutoff_active = false;  // set by the driver around the dual simplex of phase 2
+  double cutoff_bound = -kInf;  // the bound that stopped it
 
   /// Rebuilds the CSC copy and the per-variable arrays after rows changed.
   void rebuild_after_rows_changed();

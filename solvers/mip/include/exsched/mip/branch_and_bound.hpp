@@ -75,6 +75,7 @@ struct BnbOptions {
   int heuristic_frequency = 20;     // run the primal heuristic every this many nodes (and at the root)
   bool plunge = true;               // depth-first plunging
   bool reduced_cost_fixing = true;  // fix columns whose reduced cost exceeds the gap
+  bool lp_cutoff = true;            // node LPs stop once their dual bound prunes them (LpStatus::cutoff)
   bool drop_implied_rows = true;    // after the root's fixing: drop the rows its bounds imply...
   double drop_implied_rows_share = 0.25;  // ...when at least this share of the LP's rows goes
   int strong_branching_candidates = 0;  // reliability branching: unreliable candidates tried per node (0: off)
@@ -102,6 +103,7 @@ struct BnbStats {
   std::int64_t mir_cuts = 0;        // of those, c-MIR cuts (root)
   std::map<std::string, std::int64_t> separator_cuts;  // of those, per CutSeparator::name()
   std::int64_t improvements = 0;
+  std::int64_t lp_cutoffs = 0;       // LPs stopped by the objective cutoff (nodes pruned, strong-branching sides fixed)
   std::int64_t branch_gains = 0;     // child LPs whose value rose over the parent's (pseudocost observations > 0)
   int max_depth = 0;
   std::int64_t fixed_at_root = 0;   // columns fixed for good by reduced costs at the root

@@ -27,6 +27,8 @@ enum class LpStatus {
   iteration_limit,  // LpOptions::iteration_limit reached
   time_limit,       // the time limit of solve() expired
   numerical_error,  // the basis could not be kept nonsingular; rare, reported not hidden
+  cutoff,           // the dual simplex proved the optimum above set_objective_cutoff(); objective()
+                    // is that proof, a valid lower bound (the basis is a valid warm start)
 };
 const char* to_string(LpStatus s);
 
@@ -122,6 +124,12 @@ class LpSolver {
   LpStatus solve(double time_limit_s = kInf);
   /// Iterations allowed in each following solve() (-1: LpOptions::iteration_limit).
   void set_iteration_limit(std::int64_t limit);
+  /// Following solve()s may stop with LpStatus::cutoff once the dual simplex
+  /// proves the optimum to be above `c` (kInf: never). The proof is the
+  /// Lagrangian bound sum_j min(d_j l_j, d_j u_j) of the current duals with
+  /// the true costs (valid whatever the perturbation and shifts), checked
+  /// every few iterations of the dual simplex after its phase 1.
+  void set_objective_cutoff(double c);
   LpStatus status() const;
 
   /// Objective of the current basic solution (true costs, with the model offset).
