@@ -128,6 +128,10 @@ class MipGapSolver final : public Solver {
                    "c-MIR cuts per root separation round, from aggregations of the LP's rows (the model's and the "
                    "cuts so far) with the variable bounds of two-column rows (0: none)", 0, 100000});
       o.push_back({"plunge", T::boolean, "true", "depth-first plunging between best-bound picks"});
+      o.push_back({"backtrack", T::real, "0",
+                   "after a dive, take the most recently pushed open node (the last dive's sibling) instead of the best "
+                   "bound when its bound is within this share of (incumbent - best bound) above the best (0: best bound)",
+                   0.0, 1e9});
       o.push_back({"reliability", T::integer, "4", "observations before pseudocosts are trusted", 0, 1000});
       o.push_back(OptionSpec::one_of("path-cuts", "auto",
                                      "infeasible two-arc path cuts x_jk + sum_i x_ij <= y_j (i -> j -> k misses a "
@@ -226,6 +230,7 @@ Result MipGapSolver::solve(const Problem& p, const SolveOptions& opt) {
       bnb.mir_cuts = static_cast<int>(param_int(specs, opt.params, "mir-cuts"));
       bnb.mir_in_tree = param_bool(specs, opt.params, "mir-in-tree");
       bnb.plunge = param_bool(specs, opt.params, "plunge");
+      bnb.backtrack_quotient = param_real(specs, opt.params, "backtrack");
       bnb.reliability = static_cast<int>(param_int(specs, opt.params, "reliability"));
       bnb.priorities = param_bool(specs, opt.params, "visits-first");
       polish = param_bool(specs, opt.params, "polish");

@@ -8,7 +8,8 @@
 #include <cmath>
 #include <cstdio>
 #include <numeric>
-#include <queue>
+#include <set>
+#include <tuple>
 
 #include "bnb/branching.hpp"
 #include "bnb/gomory.hpp"
@@ -48,12 +49,46 @@ struct Node {
   double branch_frac = 0.0;
 };
 
-struct NodeOrder {
-  // Best bound first; among equal bounds the deeper node (closer to a leaf).
-  bool operator()(const Node& a, const Node& b) const {
-    if (a.bound != b.bound) return a.bound > b.bound;
-    return a.depth < b.depth;
+
+// The open nodes: best bound first (ties: deeper first), and also in the
+// order they were pushed, for backtracking to the most recent one.
+class NodeQueue {
+ public:
+  bool empty() const { return best_.empty(); }
+  std::size_t size() const { return best_.size(); }
+  const Node& best() const { return pool_[std::get<2>(*best_.begin())]; }
+  void push(Node n) {
+    const std::size_t id = pool_.size();
+    best_.insert({n.bound, -n.depth, id});
+    pool_.push_back(std::move(n));
+    stack_.push_back(id);
   }
+  Node pop_best() { return take(std::get<2>(*best_.begin())); }
+  // The most recently pushed node still open (the queue must not be empty).
+  const Node& recent() {
+    while (!open(stack_.back())) stack_.pop_back();
+    return pool_[stack_.back()];
+  }
+  Node pop_recent() {
+    (void)recent();
+    const std::size_t id = stack_.back();
+    stack_.pop_back();
+    return take(id);
+  }
+
+ private:
+  bool open(std::size_t id) const { return pool_[id].depth >= 0; }
+  Node take(std::size_t id) {
+    Node& n = pool_[id];
+    best_.erase({n.bound, -n.depth, id});
+    Node out = std::move(n);
+    n = Node{};
+    n.depth = -1;  // taken (its changes and basis are released)
+    return out;
+  }
+  std::vector<Node> pool_;
+  std::set<std::tuple<double, int, std::size_t>> best_;
+  std::vector<std::size_t> stack_;
 };
 
 // True when every objective value of an integer solution is an integer:
@@ -147,7 +182,7 @@ class Search {
   std::vector<double> root_lb_, root_ub_;
   const std::vector<int> priority_;  // the model's branching priorities, or all 0 (BnbOptions::priorities)
   std::vector<int> applied_;  // columns whose LP bounds differ from the root's
-  std::priority_queue<Node, std::vector<Node>, NodeOrder> open_;
+  NodeQueue open_;
   bool has_inc_ = false;
   double inc_obj_ = kInf;
   std::vector<double> inc_x_;
@@ -510,7 +545,7 @@ void Search::log_progress(bool force) {
   if (!force && t - last_log_ < opt_.log_interval_s) return;
   last_log_ = t;
   double lb = current_bound_;
-  if (!open_.empty()) lb = std::min(lb, open_.top().bound);
+  if (!open_.empty()) lb = std::min(lb, open_.best().bound);
   char buf[256];
   const double gap = has_inc_ ? (inc_obj_ - lb) / std::max(1.0, std::abs(inc_obj_)) : kInf;
   std::snprintf(buf, sizeof buf, "bnb: nodes %lld open %zu bound %.6g incumbent %.6g gap %.3g%% elapsed %.1f s",
@@ -531,13 +566,22 @@ MipResult Search::run(const std::optional<std::vector<double>>& start, BnbStats&
   bool complete = false;
   for (;;) {
     if (!cur) {
-      while (!open_.empty() && prunable(open_.top().bound)) open_.pop();
+      while (!open_.empty() && prunable(open_.best().bound)) (void)open_.pop_best();
       if (open_.empty()) {
         complete = true;
         break;
       }
-      cur = open_.top();
-      open_.pop();
+      // Backtracking: the most recent open node (the sibling of the last
+      // dive's deepest node, whose parent's basis and rows are closest to
+      // the LP's) when its bound is within backtrack_quotient of the gap
+      // between the best bound and the incumbent; else the best bound.
+      const double best_bound = open_.best().bound;
+      bool back = false;
+      if (opt_.backtrack_quotient > 0.0 && has_inc_) {
+        const Node& r = open_.recent();
+        back = !prunable(r.bound) && r.bound - best_bound <= opt_.backtrack_quotient * (inc_obj_ - best_bound);
+      }
+      cur = back ? open_.pop_recent() : open_.pop_best();
       warm = false;
     }
     current_bound_ = cur->bound;
@@ -692,7 +736,7 @@ MipResult Search::run(const std::optional<std::vector<double>>& start, BnbStats&
   double lb = has_inc_ ? inc_obj_ : kInf;
   if (!complete) {
     if (cur) lb = std::min(lb, std::max(cur->bound, current_bound_));
-    for (; !open_.empty(); open_.pop()) lb = std::min(lb, open_.top().bound);
+    if (!open_.empty()) lb = std::min(lb, open_.best().bound);
   }
   res.nodes = stats.nodes;
   res.lp_iterations = stats.lp_iterations;

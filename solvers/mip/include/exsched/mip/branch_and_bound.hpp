@@ -74,6 +74,8 @@ struct BnbOptions {
   bool mir_in_tree = true;          // ...at the root, and in the tree nodes that separate (with the root's bounds: global cuts)
   int heuristic_frequency = 20;     // run the primal heuristic every this many nodes (and at the root)
   bool plunge = true;               // depth-first plunging
+  double backtrack_quotient = 0.0;  // after a dive: the most recent open node when its bound is within this share
+                                    // of (incumbent - best bound) above the best bound (0: best bound)
   bool reduced_cost_fixing = true;  // fix columns whose reduced cost exceeds the gap
   bool lp_cutoff = true;            // node LPs stop once their dual bound prunes them (LpStatus::cutoff)
   bool drop_implied_rows = true;    // after the root's fixing: drop the rows its bounds imply...
