@@ -448,7 +448,8 @@ TEST(GapBackends, LongPathCutsCutEveryInfeasiblePath) {
 // without its ils polish. Each reaches the brute-force optimum.
 TEST(GapBackends, SearchOptionsKeepTheOptimum) {
   const Params variants[] = {{{"visits-first", "true"}}, {{"mir-in-tree", "false"}}, {{"polish", "false"}},
-                             {{"strong-branching", "5"}}, {{"lp-exact-row-weights", "false"}}, {{"backtrack", "1"}}};
+                             {{"strong-branching", "5"}}, {{"lp-exact-row-weights", "false"}}, {{"backtrack", "1"}},
+                             {{"polish-idle", "200"}}};
   for (const Params& v : variants)
     EXPECT_GE(generic_cuts_keep_the_optimum(63'000, v, "nodes"), 1) << v.begin()->first;
 }

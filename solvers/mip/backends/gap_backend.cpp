@@ -145,6 +145,9 @@ class MipGapSolver final : public Solver {
       o.push_back({"polish", T::boolean, "true",
                    "the tree's primal heuristic runs ils (primal-start-idle idle iterations, at most 0.1 s) from the "
                    "route it rounds from the LP; false: the rounding alone"});
+      o.push_back({"polish-idle", T::integer, "-1",
+                   "idle iterations of the tree's ils polish (-1: 200 with the time-flow formulation, else "
+                   "primal-start-idle; 0 alike)", -1, 1e9});
       o.push_back({"visits-first", T::boolean, "false",
                    "branch on the fractional visit (and reward piece) variables before any arc variable; false: "
                    "all alike, by fractionality and pseudocosts"});
@@ -210,6 +213,7 @@ Result MipGapSolver::solve(const Problem& p, const SolveOptions& opt) {
   bool polish = true;
   bool path_cuts = true;
   int path_cut_arcs = 2;
+  long long polish_idle = 20;
   mip::GapFormulation formulation = mip::GapFormulation::big_m;
   try {
     validate_params(name(), specs, opt.params);
@@ -242,6 +246,8 @@ Result MipGapSolver::solve(const Problem& p, const SolveOptions& opt) {
       const std::string pc = param_text(specs, opt.params, "path-cuts");
       path_cuts = pc == "on" || (pc == "auto" && tf);
       path_cut_arcs = static_cast<int>(param_int(specs, opt.params, "path-cut-arcs"));
+      const long long pi = param_int(specs, opt.params, "polish-idle");
+      polish_idle = pi > 0 ? pi : tf ? 200 : start_idle;
       const long long sb = param_int(specs, opt.params, "strong-branching");
       bnb.strong_branching_candidates = static_cast<int>(sb >= 0 ? sb : tf ? 5 : 0);
       bnb.strong_branching_iterations = static_cast<int>(param_int(specs, opt.params, "strong-branching-iterations"));
@@ -315,7 +321,7 @@ Result MipGapSolver::solve(const Problem& p, const SolveOptions& opt) {
     auto subtour = model.make_subtour_separator();
     auto clique = model.make_clique_separator();
     std::unique_ptr<mip::PrimalHeuristic> tree_heuristic;
-    if (polish) tree_heuristic = std::make_unique<RoundAndPolish>(p, model, start_idle, opt.seed, clock);
+    if (polish) tree_heuristic = std::make_unique<RoundAndPolish>(p, model, polish_idle, opt.seed, clock);
     else tree_heuristic = model.make_rounding_heuristic();
     std::vector<mip::CutSeparator*> seps;
     // The subtour separator is always on: it also enforces connectivity at
