@@ -77,6 +77,20 @@ TEST(LpWarm, BoundChangesAgreeWithColdSolves) {
 
 // Rows cutting off the current optimum, as cut separation adds them; then
 // removing them again returns the original optimum.
+// A random row over about one in `one_in` of the columns, coefficients in
+// [-3, 3]; `act` gets its activity at the solver's current x.
+std::vector<Entry> random_row(std::mt19937_64& rng, const LpSolver& s, unsigned one_in, double& act) {
+  std::vector<Entry> row;
+  act = 0.0;
+  for (int j = 0; j < s.num_cols(); ++j)
+    if (rng() % one_in == 0) {
+      const double a = std::uniform_real_distribution<double>(-3, 3)(rng);
+      row.push_back({j, a});
+      act += a * s.x()[static_cast<std::size_t>(j)];
+    }
+  return row;
+}
+
 TEST(LpWarm, AddedAndRemovedRowsAgreeWithColdSolves) {
   int checked = 0;
   for (int k = 0; k < 50; ++k) {
@@ -88,14 +102,8 @@ TEST(LpWarm, AddedAndRemovedRowsAgreeWithColdSolves) {
     const double original = s.objective();
     const int rows0 = s.num_rows();
     for (int c = 0; c < 3; ++c) {
-      std::vector<Entry> row;
       double act = 0.0;
-      for (int j = 0; j < s.num_cols(); ++j)
-        if (rng() % 3 == 0) {
-          const double a = std::uniform_real_distribution<double>(-3, 3)(rng);
-          row.push_back({j, a});
-          act += a * s.x()[static_cast<std::size_t>(j)];
-        }
+      const std::vector<Entry> row = random_row(rng, s, 3, act);
       if (row.empty()) continue;
       s.add_row(-kInf, act - 0.5, row);
       const LpStatus st = s.solve();
@@ -307,14 +315,8 @@ TEST(LpWarm, AddedRowsGetExactEdgeWeights) {
       std::vector<std::vector<Entry>> entries;
       std::vector<double> ubs;
       for (int c = 0; c < count; ++c) {
-        std::vector<Entry> row;
         double act = 0.0;
-        for (int j = 0; j < s.num_cols(); ++j)
-          if (rng() % 2 == 0) {
-            const double a = std::uniform_real_distribution<double>(-3, 3)(rng);
-            row.push_back({j, a});
-            act += a * s.x()[static_cast<std::size_t>(j)];
-          }
+        std::vector<Entry> row = random_row(rng, s, 2, act);
         if (row.empty()) continue;
         entries.push_back(std::move(row));
         ubs.push_back(act + (c % 4 == 0 ? -0.5 : 5.0));  // a quarter of them cut the optimum off

@@ -49,7 +49,6 @@ struct Node {
   double branch_frac = 0.0;
 };
 
-
 // The open nodes: best bound first (ties: deeper first), and also in the
 // order they were pushed, for backtracking to the most recent one.
 class NodeQueue {

@@ -305,7 +305,8 @@ void LpSolver::remove_rows(std::vector<int> rows) {
   std::sort(rows.begin(), rows.end());
   rows.erase(std::unique(rows.begin(), rows.end()), rows.end());
   if (rows.empty()) return;
-  // Positions move: rows still waiting for exact weights keep theirs.
+  // Positions move: rows still waiting for exact weights get them below.
+  const bool pending = s.weights_pending_from >= 0;
   s.weights_pending_from = -1;
   std::vector<char> drop(static_cast<std::size_t>(s.m), 0);
   for (int r : rows) {
@@ -369,8 +370,9 @@ void LpSolver::remove_rows(std::vector<int> rows) {
   s.install_basis(std::move(st), &weights);
   // Removing rows whose slacks were basic leaves the other weights exact (the
   // rows of B^-1 of the kept positions do not change); the pivots above
-  // changed them: all are computed again.
-  if (pivots > 0) s.exact_weights_from(0);
+  // changed them, and rows added since the last solve had none yet: then
+  // all are computed again.
+  if (pivots > 0 || pending) s.exact_weights_from(0);
 }
 
 LpBasis LpSolver::basis() const {

@@ -19,6 +19,17 @@ constexpr double kFlowEps = 1e-9;
 constexpr double kMinViolation = 1e-4;
 constexpr std::size_t kMaxCutsPerRound = 60;
 
+// Earliest start of `to` (a visit, or kEnd: the arrival at the end) after
+// `from` started at t, waiting for to's window; kInf when to's latest start
+// (the gap's end) is missed.
+double next_start(const GapModel& g, int from, double t, int to) {
+  const double s = t + g.separation(from, to);
+  if (to == GapModel::kEnd) return s <= g.problem().robots[0].t_end + 1e-9 ? s : kInf;
+  const GapModel::Node& n = g.nodes()[static_cast<std::size_t>(to)];
+  const double start = std::max(n.e, s);
+  return start <= n.l + 1e-9 ? start : kInf;
+}
+
 // Graph indices for the max-flow: 0 = start, 1..k = visits, k+1 = end.
 int gnode(int model_node, int k) {
   if (model_node == GapModel::kStart) return 0;
@@ -301,22 +312,13 @@ class PathSeparator final : public CutSeparator {
   }
 
  private:
-  // Earliest start of `to` after `from` started at t; kInf when to's window
-  // (the end's: the gap's end) is missed.
-  double next_start(int from, double t, int to) const {
-    const double s = t + g_.separation(from, to);
-    if (to == GapModel::kEnd) return s <= g_.problem().robots[0].t_end + 1e-9 ? s : kInf;
-    const GapModel::Node& n = g_.nodes()[static_cast<std::size_t>(to)];
-    const double start = std::max(n.e, s);
-    return start <= n.l + 1e-9 ? start : kInf;
-  }
   double first_start(int v) const {
     return v == GapModel::kStart ? g_.problem().robots[0].t_begin : g_.nodes()[static_cast<std::size_t>(v)].e;
   }
   // True when the path path_[from..] is feasible at earliest starts.
   bool feasible_from(std::size_t from) const {
     double t = first_start(path_[from]);
-    for (std::size_t q = from + 1; q < path_.size() && t < kInf; ++q) t = next_start(path_[q - 1], t, path_[q]);
+    for (std::size_t q = from + 1; q < path_.size() && t < kInf; ++q) t = next_start(g_, path_[q - 1], t, path_[q]);
     return t < kInf;
   }
 
@@ -339,7 +341,7 @@ class PathSeparator final : public CutSeparator {
         // v is inner once the path goes on: its slack y_v - x_a is spent.
         const double r = room - (yv(v) - xa);
         if (r <= kMinViolation) continue;
-        const double tw = next_start(v, t, w);
+        const double tw = next_start(g_, v, t, w);
         path_.push_back(w);
         path_arcs_.push_back(a);
         if (tw == kInf) {
@@ -366,7 +368,7 @@ class PathSeparator final : public CutSeparator {
       const GapModel::Arc& arc = arcs[static_cast<std::size_t>(a)];
       const double xa = xv(a);
       if (xa <= kMinViolation || arc.to < 0) continue;
-      const double t1 = next_start(arc.from, first_start(arc.from), arc.to);
+      const double t1 = next_start(g_, arc.from, first_start(arc.from), arc.to);
       if (t1 == kInf) continue;  // the arc alone is infeasible: arc elimination's work
       path_.assign({arc.from, arc.to});
       path_arcs_.assign({a});
@@ -467,16 +469,14 @@ class RoundingHeuristic final : public PrimalHeuristic {
  private:
   // Arrival at the end site of a node sequence, or kInf when a window is missed.
   double finish(const std::vector<int>& route) const {
-    const auto& nodes = g_.nodes();
     double t = g_.problem().robots[0].t_begin;
     int prev = GapModel::kStart;
     for (int v : route) {
-      t = std::max(nodes[static_cast<std::size_t>(v)].e, t + g_.separation(prev, v));
-      if (t > nodes[static_cast<std::size_t>(v)].l + 1e-9) return kInf;
+      t = next_start(g_, prev, t, v);
+      if (t == kInf) return kInf;
       prev = v;
     }
-    t += g_.separation(prev, GapModel::kEnd);
-    return t <= g_.problem().robots[0].t_end + 1e-9 ? t : kInf;
+    return next_start(g_, prev, t, GapModel::kEnd);
   }
   bool feasible(const std::vector<int>& route) const { return finish(route) < kInf; }
 
