@@ -454,6 +454,50 @@ TEST(GapBackends, SearchOptionsKeepTheOptimum) {
     EXPECT_GE(generic_cuts_keep_the_optimum(63'000, v, "nodes"), 1) << v.begin()->first;
 }
 
+// The split of the LP iterations (stats root_iterations, plunge_node_iterations,
+// queue_node_iterations, cut_iterations, strong_branching_iterations): the
+// parts that do not overlap add up to at most the total, the queue nodes are
+// nodes below the root, and on 40 gaps of 14-18 visits (no start, no polish,
+// no strong branching, so that the trees are deep) both kinds of node occur. Fails when a part is counted twice or a node's first LP is booked
+// to the wrong kind.
+TEST(GapBackends, IterationSplitAddsUp) {
+  int plunged = 0, queued = 0, cut = 0;
+  for (int k = 0; k < 40; ++k) {
+    GapShape g;
+    g.visits = 14 + k % 5;
+    g.mutex = k % 3 == 0;
+    g.windows = k % 4 != 1;
+    g.traversals = false;
+    g.same_end = k % 5 != 0;
+    g.budget = 90.0 + 5.0 * (k % 8);
+    const Problem p = random_gap(69'000 + static_cast<std::uint64_t>(k), g);
+    SCOPED_TRACE(p.name);
+    SolveOptions o;
+    o.params = {{"formulation", "time-flow"}, {"primal-start", "none"}, {"polish", "false"}, {"strong-branching", "0"}};
+    const Result r = make_gap_solver("mip")->solve(p, o);
+    ASSERT_EQ(r.status, Status::optimal) << r.message;
+    const auto st = [&](const char* key) { return r.stats.at(key); };
+    const double total = st("lp_iterations");
+    // Root (with its cut re-solves), node first LPs of either kind and the
+    // strong-branching trials are disjoint; the tree's cut re-solves and the
+    // root's reduced-LP re-solve are the rest.
+    EXPECT_LE(st("root_iterations") + st("plunge_node_iterations") + st("queue_node_iterations") +
+                  st("strong_branching_iterations"),
+              total);
+    EXPECT_LE(st("cut_iterations"), total);
+    EXPECT_LE(st("queue_nodes"), std::max(0.0, st("nodes") - 1.0));
+    if (st("nodes") <= 1.0) {
+      EXPECT_EQ(st("plunge_node_iterations") + st("queue_node_iterations"), 0.0);
+    }
+    plunged += st("plunge_node_iterations") > 0.0;
+    queued += st("queue_node_iterations") > 0.0;
+    cut += st("cut_iterations") > 0.0;
+  }
+  EXPECT_GE(plunged, 5);
+  EXPECT_GE(queued, 5);
+  EXPECT_GE(cut, 5);
+}
+
 // The tree feeds the pseudocosts: child LPs that rise over their parent's
 // value are observed as gains (stat branch_gains). Until session 8 the
 // gain was taken after the child's value had replaced the parent's, so

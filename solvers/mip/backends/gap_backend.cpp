@@ -344,6 +344,11 @@ Result MipGapSolver::solve(const Problem& p, const SolveOptions& opt) {
     res.stats["branch_gains"] = static_cast<double>(bs.branch_gains);
     res.stats["lp_cutoffs"] = static_cast<double>(bs.lp_cutoffs);
     res.stats["strong_branching_iterations"] = static_cast<double>(bs.strong_branching_iterations);
+    res.stats["queue_nodes"] = static_cast<double>(bs.queue_nodes);
+    res.stats["queue_node_iterations"] = static_cast<double>(bs.queue_node_iterations);
+    res.stats["plunge_node_iterations"] = static_cast<double>(bs.plunge_node_iterations);
+    res.stats["cut_iterations"] = static_cast<double>(bs.cut_iterations);
+    res.stats["root_iterations"] = static_cast<double>(bs.root_iterations);
     res.stats["primal_iterations"] = static_cast<double>(bs.primal_iterations);
     for (const char* sep : {"subtour", "clique", "path"}) {
       const auto it = bs.separator_cuts.find(sep);

@@ -519,7 +519,10 @@ bool Search::cut_loop(int rounds, double& obj, bool root) {
     lp_.add_rows(rows);
     stats_->cuts += added;
     const double before = obj;
-    if (!solve_lp(obj)) return false;
+    const std::int64_t iterations_before = stats_->lp_iterations;
+    const bool solved = solve_lp(obj);
+    stats_->cut_iterations += stats_->lp_iterations - iterations_before;
+    if (!solved) return false;
     current_bound_ = std::max(current_bound_, obj);
     if (frac && obj - before <= 1e-6 * std::max(1.0, std::abs(obj))) {
       if (++stalls >= (root ? 3 : 1)) return true;
@@ -602,7 +605,12 @@ MipResult Search::run(const std::optional<std::vector<double>>& start, BnbStats&
     ++stats.nodes;
     stats.max_depth = std::max(stats.max_depth, cur->depth);
     double obj = -kInf;
+    const std::int64_t iterations_before = stats.lp_iterations;
     bool alive = solve_lp(obj);
+    if (cur->depth > 0) {
+      (warm ? stats.plunge_node_iterations : stats.queue_node_iterations) += stats.lp_iterations - iterations_before;
+      if (!warm) ++stats.queue_nodes;
+    }
     // The gain over the parent's LP value (cur->bound until now) feeds the
     // pseudocosts; then the node's LP value bounds its subtree (kept if a
     // limit stops us here).
@@ -620,6 +628,7 @@ MipResult Search::run(const std::optional<std::vector<double>>& start, BnbStats&
       if (root) {
         stats.root_bound = alive ? obj : (has_inc_ ? inc_obj_ : kInf);
         stats.root_time_s = elapsed();
+        stats.root_iterations = stats.lp_iterations;
         // Drop the root cuts that ended inactive (basic slack), before any
         // basis is stored in a node: stored bases must keep their row indices.
         // A root that will not branch (integral, or pruned by its bound) ends

@@ -100,6 +100,10 @@ struct BnbStats {
   std::int64_t lp_iterations = 0;
   std::int64_t strong_branching_iterations = 0;  // of those, in strong-branching trials
   std::int64_t primal_iterations = 0;   // of those, by the primal simplex (the cleanup after the dual)
+  std::int64_t queue_nodes = 0;          // nodes taken from the queue (their LP starts from the stored parent basis)
+  std::int64_t queue_node_iterations = 0;   // of lp_iterations, in those nodes' first LP
+  std::int64_t plunge_node_iterations = 0;  // of lp_iterations, in the first LP of the nodes solved on the basis in the LP
+  std::int64_t cut_iterations = 0;           // of lp_iterations, in the re-solves after cuts (root and tree)
   std::int64_t cuts = 0;
   std::int64_t gomory_cuts = 0;     // of those, Gomory mixed-integer cuts (root)
   std::int64_t mir_cuts = 0;        // of those, c-MIR cuts (root)
@@ -112,6 +116,7 @@ struct BnbStats {
   std::int64_t rows_dropped_at_root = 0;  // rows those fixings made redundant (drop_implied_rows)
   double root_bound = -kInf;        // after the root cut loop, minimisation form
   double root_time_s = 0.0;
+  std::int64_t root_iterations = 0;  // of lp_iterations, until the root's cut loop ended
   /// (elapsed s, incumbent objective in minimisation form) at each improvement.
   std::vector<std::pair<double, double>> trajectory;
 };
