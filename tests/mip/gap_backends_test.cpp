@@ -454,6 +454,12 @@ TEST(GapBackends, SearchOptionsKeepTheOptimum) {
     EXPECT_GE(generic_cuts_keep_the_optimum(63'000, v, "nodes"), 1) << v.begin()->first;
 }
 
+// Root restarts (the root's cut loop and fixing again once the fixing has
+// fixed columns) keep the optimum, and they happen (stat root_restarts).
+TEST(GapBackends, RootRestartsKeepTheOptimum) {
+  EXPECT_GE(generic_cuts_keep_the_optimum(65'000, {{"root-restarts", "3"}}, "root_restarts"), 3);
+}
+
 // The split of the LP iterations (stats root_iterations, plunge_node_iterations,
 // queue_node_iterations, cut_iterations, strong_branching_iterations): the
 // parts that do not overlap add up to at most the total, the queue nodes are

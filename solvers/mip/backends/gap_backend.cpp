@@ -119,6 +119,9 @@ class MipGapSolver final : public Solver {
     if (engine_ == Engine::ours) {
       o.push_back({"cuts", T::boolean, "true", "separate subtour and clique cuts"});
       o.push_back({"root-cut-rounds", T::integer, "40", "separation rounds at the root", 0, 10000});
+      o.push_back({"root-restarts", T::integer, "0",
+                   "times the root's cut loop and reduced-cost fixing run again after that fixing fixed columns "
+                   "(the c-MIR cuts then use the tightened bounds)", 0, 100});
       o.push_back({"node-cut-rounds", T::integer, "1", "separation rounds in tree nodes", 0, 10000});
       o.push_back({"node-cut-depth", T::integer, "3", "tree depth up to which nodes separate cuts", 0, 100000});
       o.push_back({"gomory-cuts", T::integer, "0",
@@ -228,6 +231,7 @@ Result MipGapSolver::solve(const Problem& p, const SolveOptions& opt) {
     if (engine_ == Engine::ours) {
       cuts = param_bool(specs, opt.params, "cuts");
       bnb.root_cut_rounds = static_cast<int>(param_int(specs, opt.params, "root-cut-rounds"));
+      bnb.root_restarts = static_cast<int>(param_int(specs, opt.params, "root-restarts"));
       bnb.node_cut_rounds = static_cast<int>(param_int(specs, opt.params, "node-cut-rounds"));
       bnb.node_cut_depth = static_cast<int>(param_int(specs, opt.params, "node-cut-depth"));
       bnb.gomory_cuts = static_cast<int>(param_int(specs, opt.params, "gomory-cuts"));
@@ -349,6 +353,9 @@ Result MipGapSolver::solve(const Problem& p, const SolveOptions& opt) {
     res.stats["plunge_node_iterations"] = static_cast<double>(bs.plunge_node_iterations);
     res.stats["cut_iterations"] = static_cast<double>(bs.cut_iterations);
     res.stats["root_iterations"] = static_cast<double>(bs.root_iterations);
+    res.stats["root_restarts"] = static_cast<double>(bs.root_restarts);
+    res.stats["root_rows"] = static_cast<double>(bs.root_rows);
+    res.stats["root_nonzeros"] = static_cast<double>(bs.root_nonzeros);
     res.stats["primal_iterations"] = static_cast<double>(bs.primal_iterations);
     for (const char* sep : {"subtour", "clique", "path"}) {
       const auto it = bs.separator_cuts.find(sep);

@@ -565,6 +565,8 @@ MipResult Search::run(const std::optional<std::vector<double>>& start, BnbStats&
   std::optional<Node> cur = Node{};
   cur->bound = model_.lp.box_bound();
   bool warm = false;  // the LP holds the parent's basis already (plunging)
+  bool restarting = false;  // the root again, after its fixing (BnbOptions::root_restarts)
+  int root_restarts = 0;
   bool complete = false;
   for (;;) {
     if (!cur) {
@@ -602,7 +604,8 @@ MipResult Search::run(const std::optional<std::vector<double>>& start, BnbStats&
     }
     apply_bounds(*cur);
     if (!warm && cur->basis) lp_.set_basis(*cur->basis);
-    ++stats.nodes;
+    if (!restarting) ++stats.nodes;
+    restarting = false;
     stats.max_depth = std::max(stats.max_depth, cur->depth);
     double obj = -kInf;
     const std::int64_t iterations_before = stats.lp_iterations;
@@ -663,6 +666,7 @@ MipResult Search::run(const std::optional<std::vector<double>>& start, BnbStats&
     // this node (at the root: for good).
     std::vector<BoundChange> fixings = reduced_cost_fixings(obj);
     if (cur->depth == 0) {
+      const std::size_t fixed_now = fixings.size();
       for (const BoundChange& c : fixings) {
         root_lb_[static_cast<std::size_t>(c.col)] = c.lb;
         root_ub_[static_cast<std::size_t>(c.col)] = c.ub;
@@ -692,6 +696,19 @@ MipResult Search::run(const std::optional<std::vector<double>>& start, BnbStats&
           continue;
         }
       }
+      // Root restart: with columns fixed for good (and the MIR bounds
+      // tightened with them), the root's cut loop and fixing run again.
+      if (fixed_now > 0 && root_restarts < opt_.root_restarts) {
+        ++root_restarts;
+        ++stats.root_restarts;
+        restarting = true;
+        warm = true;
+        continue;
+      }
+    }
+    if (cur->depth == 0) {
+      stats.root_rows = lp_.num_rows();
+      stats.root_nonzeros = static_cast<std::int64_t>(lp_.model().num_nonzeros());
     }
     const int j = opt_.strong_branching_candidates > 0 && cur->depth <= opt_.strong_branching_depth
                       ? strong_branch(x, obj, fixings)

@@ -67,6 +67,8 @@ struct BnbOptions {
   int reliability = 4;              // pseudocost observations per direction before trusting them
   bool priorities = true;           // branch on the highest MipModel::priority first (false: all columns alike)
   int root_cut_rounds = 40;         // separation rounds at the root
+  int root_restarts = 0;            // after the root's reduced-cost fixing fixed columns, run its
+                                    // cut loop (and fixing) again, at most this many times
   int node_cut_rounds = 1;          // separation rounds in tree nodes
   int node_cut_depth = 3;           // separate in nodes up to this depth (and integral points always)
   int gomory_cuts = 0;              // Gomory mixed-integer cuts per root round, from the tableau (0: off)
@@ -113,6 +115,9 @@ struct BnbStats {
   std::int64_t branch_gains = 0;     // child LPs whose value rose over the parent's (pseudocost observations > 0)
   int max_depth = 0;
   std::int64_t fixed_at_root = 0;   // columns fixed for good by reduced costs at the root
+  std::int64_t root_restarts = 0;   // root cut loops run again after fixing (BnbOptions::root_restarts)
+  std::int64_t root_rows = 0;       // rows of the LP the tree starts from (the model's left, and the root's cuts)
+  std::int64_t root_nonzeros = 0;   // their nonzeros
   std::int64_t rows_dropped_at_root = 0;  // rows those fixings made redundant (drop_implied_rows)
   double root_bound = -kInf;        // after the root cut loop, minimisation form
   double root_time_s = 0.0;
