@@ -69,6 +69,8 @@ TEST(BenchRun, KilledPartWayAndResumedGivesExactlyOneLinePerJob) {
 
 // The oom job gets its own long time limit so that on a loaded machine the memory
 // watchdog, not the 0.3 s clock, is what stops it (seen: 242 of 256 MB at 0.7 s).
+// So does the real backend, which must finish: under ASan on a loaded CI
+// machine it once took longer than 0.3 s and was recorded as time_limit.
 TEST(BenchRun, CrashesHangsAndMemoryExhaustionAreRecordedAndTheSweepFinishes) {
   Scratch tmp;
   auto entry = [&](const std::string& label, const std::string& mode, const std::string& extra = "") {
@@ -80,7 +82,8 @@ TEST(BenchRun, CrashesHangsAndMemoryExhaustionAreRecordedAndTheSweepFinishes) {
     "backends": [)" + entry("crash", "crash") + "," + entry("abort", "abort") + "," + entry("hang", "hang") + "," +
                             entry("oom", "oom", R"(, "memory_mb": 256, "time_limit_s": 20)") + "," + entry("fail", "fail") + "," +
                             entry("garbage", "garbage") + "," + entry("missing", "unknown-mode") +
-                            R"(, {"name": "none", "label": "exec-fails", "command": ["/no/such/binary"]}, "none"],
+                            R"(, {"name": "none", "label": "exec-fails", "command": ["/no/such/binary"]},
+                            {"name": "none", "time_limit_s": 20}],
     "time_limit_s": 0.3, "grace_s": 0.3, "memory_mb": 1024})";
   write_text(tmp / "s.json", suite);
   const auto results = tmp / "r.jsonl";
