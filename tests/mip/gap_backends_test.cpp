@@ -269,17 +269,24 @@ TEST(GapBackends, RowsDroppedAtTheRootKeepTheOptimum) {
 // primal start, so that the root LP is fractional more often: mip reaches
 // the brute-force optimum on both start-time models. Returns the runs in
 // which the family made cuts (stat `stat`).
+// The k-th gap shape of such a set: `visits` visits, windows on three in
+// four, mutexes on one in three, no traversals, budgets 90 to 125.
+GapShape mixed_shape(int k, int visits) {
+  GapShape g;
+  g.visits = visits;
+  g.mutex = k % 3 == 0;
+  g.windows = k % 4 != 1;
+  g.traversals = false;
+  g.same_end = k % 5 != 0;
+  g.budget = 90.0 + 5.0 * (k % 8);
+  return g;
+}
+
 int generic_cuts_keep_the_optimum(std::uint64_t seed_base, const Params& params, const char* stat) {
   int with_cuts = 0;
   for (int k = 0; k < 40; ++k) {
-    GapShape g;
-    g.visits = 8 + k % 6;
-    g.mutex = k % 3 == 0;
-    g.windows = k % 4 != 1;
-    g.traversals = false;
+    GapShape g = mixed_shape(k, 8 + k % 6);
     g.integer_rewards = k % 2 == 0;
-    g.same_end = k % 5 != 0;
-    g.budget = 90.0 + 5.0 * (k % 8);
     const Problem p = random_gap(seed_base + static_cast<std::uint64_t>(k), g);
     SCOPED_TRACE(p.name);
     const double oracle = brute_force_optimum(p);
@@ -464,19 +471,13 @@ TEST(GapBackends, RootRestartsKeepTheOptimum) {
 // queue_node_iterations, cut_iterations, strong_branching_iterations): the
 // parts that do not overlap add up to at most the total, the queue nodes are
 // nodes below the root, and on 40 gaps of 14-18 visits (no start, no polish,
-// no strong branching, so that the trees are deep) both kinds of node occur. Fails when a part is counted twice or a node's first LP is booked
+// no strong branching, so that the trees are deep) both kinds of node
+// occur. Fails when a part is counted twice or a node's first LP is booked
 // to the wrong kind.
 TEST(GapBackends, IterationSplitAddsUp) {
   int plunged = 0, queued = 0, cut = 0;
   for (int k = 0; k < 40; ++k) {
-    GapShape g;
-    g.visits = 14 + k % 5;
-    g.mutex = k % 3 == 0;
-    g.windows = k % 4 != 1;
-    g.traversals = false;
-    g.same_end = k % 5 != 0;
-    g.budget = 90.0 + 5.0 * (k % 8);
-    const Problem p = random_gap(69'000 + static_cast<std::uint64_t>(k), g);
+    const Problem p = random_gap(69'000 + static_cast<std::uint64_t>(k), mixed_shape(k, 14 + k % 5));
     SCOPED_TRACE(p.name);
     SolveOptions o;
     o.params = {{"formulation", "time-flow"}, {"primal-start", "none"}, {"polish", "false"}, {"strong-branching", "0"}};

@@ -75,8 +75,6 @@ TEST(LpWarm, BoundChangesAgreeWithColdSolves) {
   EXPECT_LT(warm_iters, cold_iters);
 }
 
-// Rows cutting off the current optimum, as cut separation adds them; then
-// removing them again returns the original optimum.
 // A random row over about one in `one_in` of the columns, coefficients in
 // [-3, 3]; `act` gets its activity at the solver's current x.
 std::vector<Entry> random_row(std::mt19937_64& rng, const LpSolver& s, unsigned one_in, double& act) {
@@ -91,6 +89,8 @@ std::vector<Entry> random_row(std::mt19937_64& rng, const LpSolver& s, unsigned 
   return row;
 }
 
+// Rows cutting off the current optimum, as cut separation adds them; then
+// removing them again returns the original optimum.
 TEST(LpWarm, AddedAndRemovedRowsAgreeWithColdSolves) {
   int checked = 0;
   for (int k = 0; k < 50; ++k) {

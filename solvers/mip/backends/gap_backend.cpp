@@ -3,7 +3,9 @@
 // start, the same time limit and return schedules decoded the same way.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <memory>
+#include <utility>
 
 #include "exsched/mip/branch_and_bound.hpp"
 #include "exsched/mip/gap_model.hpp"
@@ -338,30 +340,35 @@ Result MipGapSolver::solve(const Problem& p, const SolveOptions& opt) {
       seps.push_back(path.get());
     }
     out = mip::branch_and_bound(model.mip(), bnb, seps, tree_heuristic.get(), start, &bs);
-    res.stats["cuts"] = static_cast<double>(bs.cuts);
-    res.stats["gomory_cuts"] = static_cast<double>(bs.gomory_cuts);
-    res.stats["mir_cuts"] = static_cast<double>(bs.mir_cuts);
+    // The search's counters under their own names (docs/mip.md lists them).
+    using Counter = std::int64_t mip::BnbStats::*;
+    static constexpr std::pair<const char*, Counter> kCounters[] = {
+        {"cuts", &mip::BnbStats::cuts},
+        {"gomory_cuts", &mip::BnbStats::gomory_cuts},
+        {"mir_cuts", &mip::BnbStats::mir_cuts},
+        {"fixed_at_root", &mip::BnbStats::fixed_at_root},
+        {"rows_dropped_at_root", &mip::BnbStats::rows_dropped_at_root},
+        {"branch_gains", &mip::BnbStats::branch_gains},
+        {"lp_cutoffs", &mip::BnbStats::lp_cutoffs},
+        {"strong_branching_iterations", &mip::BnbStats::strong_branching_iterations},
+        {"primal_iterations", &mip::BnbStats::primal_iterations},
+        {"root_iterations", &mip::BnbStats::root_iterations},
+        {"cut_iterations", &mip::BnbStats::cut_iterations},
+        {"plunge_node_iterations", &mip::BnbStats::plunge_node_iterations},
+        {"queue_node_iterations", &mip::BnbStats::queue_node_iterations},
+        {"queue_nodes", &mip::BnbStats::queue_nodes},
+        {"root_restarts", &mip::BnbStats::root_restarts},
+        {"root_rows", &mip::BnbStats::root_rows},
+        {"root_nonzeros", &mip::BnbStats::root_nonzeros},
+    };
+    for (const auto& [key, member] : kCounters) res.stats[key] = static_cast<double>(bs.*member);
     res.stats["root_bound"] = -bs.root_bound;
     res.stats["root_time_s"] = bs.root_time_s;
     res.stats["max_depth"] = bs.max_depth;
-    res.stats["fixed_at_root"] = static_cast<double>(bs.fixed_at_root);
-    res.stats["branch_gains"] = static_cast<double>(bs.branch_gains);
-    res.stats["lp_cutoffs"] = static_cast<double>(bs.lp_cutoffs);
-    res.stats["strong_branching_iterations"] = static_cast<double>(bs.strong_branching_iterations);
-    res.stats["queue_nodes"] = static_cast<double>(bs.queue_nodes);
-    res.stats["queue_node_iterations"] = static_cast<double>(bs.queue_node_iterations);
-    res.stats["plunge_node_iterations"] = static_cast<double>(bs.plunge_node_iterations);
-    res.stats["cut_iterations"] = static_cast<double>(bs.cut_iterations);
-    res.stats["root_iterations"] = static_cast<double>(bs.root_iterations);
-    res.stats["root_restarts"] = static_cast<double>(bs.root_restarts);
-    res.stats["root_rows"] = static_cast<double>(bs.root_rows);
-    res.stats["root_nonzeros"] = static_cast<double>(bs.root_nonzeros);
-    res.stats["primal_iterations"] = static_cast<double>(bs.primal_iterations);
     for (const char* sep : {"subtour", "clique", "path"}) {
       const auto it = bs.separator_cuts.find(sep);
       res.stats[std::string(sep) + "_cuts"] = it == bs.separator_cuts.end() ? 0.0 : static_cast<double>(it->second);
     }
-    res.stats["rows_dropped_at_root"] = static_cast<double>(bs.rows_dropped_at_root);
   } else {
     mip::ReferenceOptions ro;
     ro.time_limit_s = remaining;

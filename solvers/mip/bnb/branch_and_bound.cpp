@@ -566,7 +566,6 @@ MipResult Search::run(const std::optional<std::vector<double>>& start, BnbStats&
   cur->bound = model_.lp.box_bound();
   bool warm = false;  // the LP holds the parent's basis already (plunging)
   bool restarting = false;  // the root again, after its fixing (BnbOptions::root_restarts)
-  int root_restarts = 0;
   bool complete = false;
   for (;;) {
     if (!cur) {
@@ -672,7 +671,7 @@ MipResult Search::run(const std::optional<std::vector<double>>& start, BnbStats&
         root_ub_[static_cast<std::size_t>(c.col)] = c.ub;
         lp_.set_col_bounds(c.col, c.lb, c.ub);
       }
-      stats.fixed_at_root += static_cast<std::int64_t>(fixings.size());
+      stats.fixed_at_root += static_cast<std::int64_t>(fixed_now);
       fixings.clear();
       // A smaller root LP for the whole tree: drop the rows the fixings made
       // redundant, and solve again (the optimum is the same; the basis may
@@ -698,15 +697,12 @@ MipResult Search::run(const std::optional<std::vector<double>>& start, BnbStats&
       }
       // Root restart: with columns fixed for good (and the MIR bounds
       // tightened with them), the root's cut loop and fixing run again.
-      if (fixed_now > 0 && root_restarts < opt_.root_restarts) {
-        ++root_restarts;
+      if (fixed_now > 0 && stats.root_restarts < opt_.root_restarts) {
         ++stats.root_restarts;
         restarting = true;
         warm = true;
         continue;
       }
-    }
-    if (cur->depth == 0) {
       stats.root_rows = lp_.num_rows();
       stats.root_nonzeros = static_cast<std::int64_t>(lp_.model().num_nonzeros());
     }
