@@ -149,10 +149,12 @@ void add_solve(CLI::App& app) {
     so.params = parse_opts(opts);
     validate_params(backend, solver->options(), so.params);
     if (!model_out.empty()) {
-      // The start-time formulation the backend was given (--opt formulation=...).
+      // The start-time formulation and window split the backend was given
+      // (--opt formulation=..., window-split=...; validated above).
       const auto f = so.params.find("formulation");
-      const std::string written =
-          write_model_mps(p, model_out, f == so.params.end() ? "auto" : f->second);  // throws InputError
+      const auto w = so.params.find("window-split");
+      const std::string written = write_model_mps(p, model_out, f == so.params.end() ? "auto" : f->second,
+                                                  w == so.params.end() ? 0.0 : std::stod(w->second));  // throws InputError
       std::cerr << "exsched: " << written << '\n';
     }
     CheckedResult cr;

@@ -117,6 +117,11 @@ class MipGapSolver final : public Solver {
                                   "start-time model: big-m (t_i, big-M per arc), time-flow (start carried on "
                                   "arcs) or auto (big-m); budget needs our subtour separation (mip only)",
                                   {"auto", "big-m", "time-flow"}),
+        {"window-split", T::real, "0",
+         "split each visit whose window (clipped to the interval) is wider than this share of the interval into "
+         "copies with equal sub-windows, at most one of them visited: the same optimum, a tighter relaxation "
+         "(0: off; docs/mip.md)",
+         0, 1},
     };
     if (engine_ == Engine::ours) {
       o.push_back({"cuts", T::boolean, "true", "separate subtour and clique cuts"});
@@ -220,12 +225,14 @@ Result MipGapSolver::solve(const Problem& p, const SolveOptions& opt) {
   int path_cut_arcs = 2;
   long long polish_idle = 20;
   mip::GapFormulation formulation = mip::GapFormulation::big_m;
+  double window_split = 0.0;
   try {
     validate_params(name(), specs, opt.params);
     start_backend = param_text(specs, opt.params, "primal-start");
     start_time = param_real(specs, opt.params, "primal-start-time");
     start_idle = param_int(specs, opt.params, "primal-start-idle");
     const std::string form = param_text(specs, opt.params, "formulation");
+    window_split = param_real(specs, opt.params, "window-split");
     const bool ours = engine_ == Engine::ours;
     // validate_params has checked the text options against their choices.
     if (form == "time-flow") formulation = mip::GapFormulation::time_flow;
@@ -274,8 +281,9 @@ Result MipGapSolver::solve(const Problem& p, const SolveOptions& opt) {
   }
   if (const Support s = supports(p); !s.ok) return no_schedule(name(), Status::unsupported, s.reason, clock);
   const int obj_index = reward_objective(p);
-  const mip::GapModel model(p, formulation, /*names=*/false);
+  const mip::GapModel model(p, formulation, /*names=*/false, window_split);
   res.stats["visits_kept"] = model.num_visits_kept();
+  res.stats["visits_split"] = model.visits_split();
   res.stats["arcs"] = model.num_arcs();
   res.stats["arcs_eliminated"] = model.arcs_eliminated();
   res.stats["rows"] = model.mip().lp.num_rows();

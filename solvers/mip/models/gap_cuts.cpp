@@ -463,7 +463,7 @@ class RoundingHeuristic final : public PrimalHeuristic {
     Schedule s;
     s.routes.resize(1);
     for (int v : route) s.routes[0].visits.push_back({nodes[static_cast<std::size_t>(v)].visit, 0.0});
-    return g_.encode(s);
+    return g_.encode_model(s);
   }
 
  private:

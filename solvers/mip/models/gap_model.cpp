@@ -60,7 +60,51 @@ double GapModel::compute_separation(int from, int to) const {
   return s + p_->t(a, b);
 }
 
-GapModel::GapModel(const Problem& p, GapFormulation f, bool names) : p_(&p), formulation_(f), names_(names) {
+void GapModel::split_windows(const Problem& p, double share) {
+  const Robot& r = p.robots[0];
+  const double width_max = share * (r.t_end - r.t_begin);
+  if (!(width_max > 0.0)) return;
+  int next_group = 0;
+  for (const Visit& v : p.visits) next_group = std::max(next_group, v.mutex + 1);
+  auto split = std::make_unique<Problem>(p);
+  split->visits.clear();
+  copies_.assign(p.visits.size(), {});
+  for (std::size_t i = 0; i < p.visits.size(); ++i) {
+    const Visit& v = p.visits[i];
+    // Clipped to the interval only: bounds from travel could cut off a
+    // shortcut's starts (see the label setting below).
+    const double lo = std::max(v.window_open, r.t_begin), hi = std::min(v.window_close, r.t_end);
+    const double pieces = v.reward.is_constant() && !v.required && hi > lo ? std::ceil((hi - lo) / width_max - 1e-9) : 1.0;
+    const int n = static_cast<int>(std::min(pieces, 1000.0));
+    const int group = n > 1 && v.mutex < 0 ? next_group++ : v.mutex;
+    if (n > 1) ++visits_split_;
+    for (int q = 0; q < n; ++q) {
+      Visit c = v;
+      if (n > 1) {
+        c.name.push_back('#');
+        c.name.append(std::to_string(q));
+        c.window_open = lo + (hi - lo) * q / n;
+        c.window_close = q + 1 == n ? hi : lo + (hi - lo) * (q + 1) / n;
+        c.mutex = group;
+      }
+      copies_[i].push_back(static_cast<int>(split->visits.size()));
+      original_.push_back(visit_id(i));
+      split->visits.push_back(std::move(c));
+    }
+  }
+  if (visits_split_ == 0) {
+    copies_.clear();
+    original_.clear();
+    return;
+  }
+  split_ = std::move(split);
+  p_ = split_.get();
+}
+
+GapModel::GapModel(const Problem& caller, GapFormulation f, bool names, double window_split)
+    : p_(&caller), caller_(&caller), formulation_(f), names_(names) {
+  split_windows(caller, window_split);
+  const Problem& p = *p_;
   const Robot& r = p.robots[0];
   mip_.name = p.name.empty() ? "gap" : p.name;
   mip_.objective_scale = -1.0;  // maximise reward = minimise its negation
@@ -362,6 +406,27 @@ void GapModel::add_time_flow_rows() {
 }
 
 std::optional<std::vector<double>> GapModel::encode(const Schedule& s) const {
+  if (!split_) return encode_model(s);
+  if (s.routes.size() != 1) return std::nullopt;
+  // Each visit to the copy whose sub-window holds its start.
+  Schedule m = s;
+  for (ScheduledVisit& sv : m.routes[0].visits) {
+    if (idx(sv.visit) >= copies_.size()) return std::nullopt;
+    int pick = -1;
+    for (int c : copies_[idx(sv.visit)]) {
+      const Visit& v = p_->visits[static_cast<std::size_t>(c)];
+      if (sv.start >= v.window_open - kTimeEps && sv.start <= v.window_close + kTimeEps) {
+        pick = c;
+        break;
+      }
+    }
+    if (pick < 0) return std::nullopt;
+    sv.visit = visit_id(static_cast<std::size_t>(pick));
+  }
+  return encode_model(m);
+}
+
+std::optional<std::vector<double>> GapModel::encode_model(const Schedule& s) const {
   if (infeasible_ || s.routes.size() != 1) return std::nullopt;
   const Robot& r = p_->robots[0];
   std::vector<int> seq;
@@ -450,8 +515,11 @@ std::optional<Schedule> GapModel::decode(const std::vector<double>& x) const {
   std::vector<Time> latest(route.size());
   Time next_latest = r.t_end;
   SiteId next_site = r.end;
+  // On the caller's visits (a copy's window lies inside its visit's): the
+  // earliest starts along the route.
+  const Problem& cp = *caller_;
   for (std::size_t q = route.size(); q-- > 0;) {
-    const Visit& v = p_->visit(nodes_[static_cast<std::size_t>(route[q])].visit);
+    const Visit& v = cp.visit(original(nodes_[static_cast<std::size_t>(route[q])].visit));
     latest[q] = std::min(v.window_close, next_latest - p_->t(v.to, next_site) - v.duration);
     next_latest = latest[q];
     next_site = v.from;
@@ -462,16 +530,16 @@ std::optional<Schedule> GapModel::decode(const std::vector<double>& x) const {
   SiteId here = r.start;
   for (std::size_t q = 0; q < route.size(); ++q) {
     const Node& nd = nodes_[static_cast<std::size_t>(route[q])];
-    const Visit& v = p_->visit(nd.visit);
+    const Visit& v = cp.visit(original(nd.visit));
     // The checker's own rule: start no earlier than the window and the arrival.
-    Time start = std::max(v.window_open, free_at + p_->t(here, v.from));
+    Time start = std::max(v.window_open, free_at + cp.t(here, v.from));
     if (start > latest[q] + kTimeEps) return std::nullopt;
     if (!nd.segments.empty()) start = std::max(start, std::min(start_value(route[q], x), latest[q]));
-    s.routes[0].visits.push_back({nd.visit, start});
+    s.routes[0].visits.push_back({original(nd.visit), start});
     free_at = start + v.duration;
     here = v.to;
   }
-  if (free_at + p_->t(here, r.end) > r.t_end + kTimeEps) return std::nullopt;
+  if (free_at + cp.t(here, r.end) > r.t_end + kTimeEps) return std::nullopt;
   return s;
 }
 
@@ -479,7 +547,7 @@ double GapModel::reward_of(const std::vector<double>& x) const {
   // Evaluated on the decoded schedule, as the checker does.
   if (const auto sched = decode(x)) {
     double sum = 0.0;
-    for (const ScheduledVisit& sv : sched->routes[0].visits) sum += p_->visit(sv.visit).reward.at(sv.start);
+    for (const ScheduledVisit& sv : sched->routes[0].visits) sum += caller_->visit(sv.visit).reward.at(sv.start);
     return sum;
   }
   double sum = 0.0;

@@ -62,7 +62,15 @@ class GapModel {
   /// files and messages; without, the LP's default names c<j>, r<i> (a
   /// solve does not need them, and building them costs about 2% of an
   /// office gap).
-  explicit GapModel(const Problem& p, GapFormulation f = GapFormulation::big_m, bool names = true);
+  /// `window_split` (0: off): a visit with a constant reward whose window,
+  /// clipped to the robot's interval, is wider than window_split times the
+  /// interval becomes ceil(width / (window_split * interval)) copies with
+  /// equal consecutive sub-windows, at most one of which is visited (the
+  /// copies share the visit's mutex group, or get one of their own). Exact;
+  /// a tighter relaxation, since each copy's start lies in a narrower range.
+  /// problem() is then the split problem; encode() and decode() translate.
+  explicit GapModel(const Problem& p, GapFormulation f = GapFormulation::big_m, bool names = true,
+                    double window_split = 0.0);
   /// The formulation built: the one asked for, or big_m when budget was
   /// asked for where it is not exact.
   GapFormulation formulation() const { return formulation_; }
@@ -78,6 +86,11 @@ class GapModel {
   /// The column vector of a valid schedule (visits left out of the model are
   /// dropped from it first); nullopt when it does not fit the model.
   std::optional<std::vector<double>> encode(const Schedule& s) const;
+  /// The same for a schedule over problem()'s visits (the copies, when the
+  /// windows are split).
+  std::optional<std::vector<double>> encode_model(const Schedule& s) const;
+  /// Visits that were split into copies (window_split).
+  int visits_split() const { return visits_split_; }
   /// The route of a MIP solution, each visit at its earliest start along it.
   /// nullopt when the arcs do not form one path covering every chosen visit
   /// (which only a solution violating the model can do).
@@ -132,6 +145,7 @@ class GapModel {
   double separation(int from, int to) const {
     return sep_[static_cast<std::size_t>(from + 1) * sep_stride_ + static_cast<std::size_t>(to == kEnd ? sep_stride_ - 1 : to)];
   }
+  /// The problem the model is built on: the caller's, or its split copy.
   const Problem& problem() const { return *p_; }
   /// s_ab + s_bc >= s_ac for the start or a visit a, a visit b, a visit or
   /// the end c: then no path of visits reaches a visit (or the end) earlier
@@ -155,7 +169,17 @@ class GapModel {
   // Start time of a kept visit in a MIP solution (t_i, or the w of its out-arcs).
   double start_value(int i, const std::vector<double>& x) const;
 
+  // The caller's problem -> the split one (copies of wide-window visits).
+  void split_windows(const Problem& p, double share);
+  // Caller's visit of a model visit.
+  VisitId original(VisitId v) const { return original_.empty() ? v : original_[idx(v)]; }
+
   const Problem* p_;
+  const Problem* caller_;
+  std::unique_ptr<Problem> split_;  // set when some visit was split; p_ points to it
+  std::vector<VisitId> original_;   // split visit -> caller's visit
+  std::vector<std::vector<int>> copies_;  // caller's visit -> its split visits
+  int visits_split_ = 0;
   GapFormulation formulation_;
   bool names_ = true;
   MipModel mip_;

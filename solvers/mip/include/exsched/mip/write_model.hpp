@@ -16,7 +16,9 @@ namespace exsched {
 /// cannot be written. `formulation` is the gap model's start-time
 /// formulation as the backends' option names it: time-flow, or big-m (also
 /// for auto and budget: the budget formulation needs our subtour separation
-/// and has no MPS form); anything else is an InputError.
-std::string write_model_mps(const Problem& p, const std::string& path, const std::string& formulation = "auto");
+/// and has no MPS form); anything else is an InputError. `window_split` is
+/// the backends' option of that name (0: off).
+std::string write_model_mps(const Problem& p, const std::string& path, const std::string& formulation = "auto",
+                            double window_split = 0.0);
 
 }  // namespace exsched
