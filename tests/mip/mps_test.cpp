@@ -59,12 +59,15 @@ TEST(Mps, GapModelsReadBackByGlpkAndCbcHaveOurOptimum) {
     const Result ours = make_gap_solver("mip")->solve(p, o);
     ASSERT_EQ(ours.status, Status::optimal);
     const std::string path = (dir / (p.name + ".mps")).string();
-    // Both start-time formulations that have an MPS form: same optimum.
+    // Both start-time formulations that have an MPS form, and split
+    // windows (window-split; the unwindowed visits always are): same optimum.
     const bool flow = k % 2 == 1;
-    const std::string what = write_model_mps(p, path, flow ? "time-flow" : "auto");
-    EXPECT_NE(what.find(flow ? "gap orienteering model (time-flow)" : "gap orienteering model (big-M)"),
+    const bool split = k % 3 == 2;
+    const std::string what = write_model_mps(p, path, flow ? "time-flow" : "auto", split ? 0.3 : 0.0);
+    EXPECT_NE(what.find(flow ? "gap orienteering model (time-flow" : "gap orienteering model (big-M"),
               std::string::npos)
         << what;
+    EXPECT_EQ(what.find("visits split into copies") != std::string::npos, split) << what;
     // The file minimises the negated reward.
     EXPECT_NEAR(-glpk_optimum_of_file(path), ours.objective.at(0), 1e-6);
     EXPECT_NEAR(-cbc_optimum_of_file(path), ours.objective.at(0), 1e-6);

@@ -23,8 +23,9 @@ std::string write_model_mps(const Problem& p, const std::string& path, const std
     if (!why.empty()) throw InputError("--write-model " + path + ": " + why);
     const mip::GapModel g(p, f, /*names=*/true, window_split);
     text = mip::to_mps(g.mip());
-    what = std::string("gap orienteering model (") + (f == mip::GapFormulation::time_flow ? "time-flow" : "big-M") + ")";
+    what = std::string("gap orienteering model (") + (f == mip::GapFormulation::time_flow ? "time-flow" : "big-M");
     if (g.visits_split() > 0) what += ", " + std::to_string(g.visits_split()) + " visits split into copies";
+    what += ")";
     if (g.infeasible()) what += " (infeasible: the start cannot reach the end in time)";
   } else {
     if (p.robots.size() != 1) throw InputError("--write-model " + path + ": request models need exactly one robot");
