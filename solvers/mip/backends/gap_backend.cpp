@@ -119,8 +119,8 @@ class MipGapSolver final : public Solver {
                                   {"auto", "big-m", "time-flow"}),
         {"window-split", T::real, "0",
          "split each visit whose window (clipped to the interval) is wider than this share of the interval into "
-         "copies with equal sub-windows, at most one of them visited: the same optimum, a tighter relaxation "
-         "(0: off; docs/mip.md)",
+         "copies (at most 20) with equal sub-windows, at most one of them visited: the same optimum, with "
+         "time-flow an LP at least as tight (0: off; docs/mip.md)",
          0, 1},
     };
     if (engine_ == Engine::ours) {

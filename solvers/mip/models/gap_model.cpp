@@ -16,6 +16,9 @@ constexpr double kTimeEps = 1e-9;
 // Branching priorities: visits first (they decide the objective), then arcs.
 constexpr int kVisitPriority = 2;
 constexpr int kArcPriority = 1;
+// window-split: at most this many copies of one visit (a tiny share would
+// otherwise make the model quadratic in thousands of copies).
+constexpr int kMaxCopies = 20;
 
 std::string make_name(const char* prefix, int a, int b = -1000) {
   std::string s(prefix);
@@ -75,7 +78,7 @@ void GapModel::split_windows(const Problem& p, double share) {
     // shortcut's starts (see the label setting below).
     const double lo = std::max(v.window_open, r.t_begin), hi = std::min(v.window_close, r.t_end);
     const double pieces = v.reward.is_constant() && !v.required && hi > lo ? std::ceil((hi - lo) / width_max - 1e-9) : 1.0;
-    const int n = static_cast<int>(std::min(pieces, 1000.0));
+    const int n = static_cast<int>(std::min(pieces, static_cast<double>(kMaxCopies)));
     const int group = n > 1 && v.mutex < 0 ? next_group++ : v.mutex;
     if (n > 1) ++visits_split_;
     for (int q = 0; q < n; ++q) {
@@ -408,19 +411,19 @@ void GapModel::add_time_flow_rows() {
 std::optional<std::vector<double>> GapModel::encode(const Schedule& s) const {
   if (!split_) return encode_model(s);
   if (s.routes.size() != 1) return std::nullopt;
-  // Each visit to the copy whose sub-window holds its start.
+  // Each visit to the copy whose sub-window holds its start (clamped to the
+  // copies' span: the checker allows starts a tolerance outside a window,
+  // and encode_model re-times the route anyway).
   Schedule m = s;
   for (ScheduledVisit& sv : m.routes[0].visits) {
     if (idx(sv.visit) >= copies_.size()) return std::nullopt;
-    int pick = -1;
-    for (int c : copies_[idx(sv.visit)]) {
-      const Visit& v = p_->visits[static_cast<std::size_t>(c)];
-      if (sv.start >= v.window_open - kTimeEps && sv.start <= v.window_close + kTimeEps) {
+    const std::vector<int>& cs = copies_[idx(sv.visit)];
+    int pick = cs.back();
+    for (int c : cs)
+      if (sv.start <= p_->visits[static_cast<std::size_t>(c)].window_close + kTimeEps) {
         pick = c;
         break;
       }
-    }
-    if (pick < 0) return std::nullopt;
     sv.visit = visit_id(static_cast<std::size_t>(pick));
   }
   return encode_model(m);

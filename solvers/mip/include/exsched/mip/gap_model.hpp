@@ -64,11 +64,13 @@ class GapModel {
   /// office gap).
   /// `window_split` (0: off): a visit with a constant reward whose window,
   /// clipped to the robot's interval, is wider than window_split times the
-  /// interval becomes ceil(width / (window_split * interval)) copies with
-  /// equal consecutive sub-windows, at most one of which is visited (the
-  /// copies share the visit's mutex group, or get one of their own). Exact;
-  /// a tighter relaxation, since each copy's start lies in a narrower range.
-  /// problem() is then the split problem; encode() and decode() translate.
+  /// interval becomes ceil(width / (window_split * interval)) copies (at
+  /// most 20) with equal consecutive sub-windows, at most one of which is
+  /// visited (the copies share the visit's mutex group, or get one of their
+  /// own). Exact; with time-flow at least as tight a relaxation (the sum of
+  /// the copies' columns is a point of the unsplit LP). The copies' windows
+  /// bind, so budget falls back to big_m. problem() is then the split
+  /// problem; encode() and decode() translate.
   explicit GapModel(const Problem& p, GapFormulation f = GapFormulation::big_m, bool names = true,
                     double window_split = 0.0);
   /// The formulation built: the one asked for, or big_m when budget was
@@ -89,7 +91,8 @@ class GapModel {
   /// The same for a schedule over problem()'s visits (the copies, when the
   /// windows are split).
   std::optional<std::vector<double>> encode_model(const Schedule& s) const;
-  /// Visits that were split into copies (window_split).
+  /// Visits that were split into copies (window_split; also those the
+  /// model then leaves out as unreachable or without reward).
   int visits_split() const { return visits_split_; }
   /// The route of a MIP solution, each visit at its earliest start along it.
   /// nullopt when the arcs do not form one path covering every chosen visit
