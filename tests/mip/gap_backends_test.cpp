@@ -264,12 +264,7 @@ TEST(GapBackends, RowsDroppedAtTheRootKeepTheOptimum) {
   EXPECT_GE(dropped_runs, 10);
 }
 
-// A generic cut family (Gomory, c-MIR) at the root, on 40 gaps of 8-13
-// visits (windows on three in four, mutexes on one in three) without a
-// primal start, so that the root LP is fractional more often: mip reaches
-// the brute-force optimum on both start-time models. Returns the runs in
-// which the family made cuts (stat `stat`).
-// The k-th gap shape of such a set: `visits` visits, windows on three in
+// The k-th gap shape of the 40-gap sets below: `visits` visits, windows on three in
 // four, mutexes on one in three, no traversals, budgets 90 to 125.
 GapShape mixed_shape(int k, int visits) {
   GapShape g;
@@ -282,6 +277,11 @@ GapShape mixed_shape(int k, int visits) {
   return g;
 }
 
+// A generic cut family (Gomory, c-MIR) at the root, on 40 gaps of 8-13
+// visits (windows on three in four, mutexes on one in three) without a
+// primal start, so that the root LP is fractional more often: mip reaches
+// the brute-force optimum on both start-time models. Returns the runs in
+// which the family made cuts (stat `stat`).
 int generic_cuts_keep_the_optimum(std::uint64_t seed_base, const Params& params, const char* stat) {
   int with_cuts = 0;
   for (int k = 0; k < 40; ++k) {
@@ -681,12 +681,6 @@ TEST(GapBackends, CallerIncumbentIsUsedAndNeverLost) {
   expect_valid(p, r);
   EXPECT_NEAR(r.objective.at(0), best.objective.at(0), 1e-9);
 }
-
-}  // namespace
-}  // namespace exsched::mip
-
-namespace exsched::mip {
-namespace {
 
 // window-split: each wide window becomes copies with sub-windows, at most one
 // visited. On 60 gaps with windows on three in four (the others have none,

@@ -523,7 +523,7 @@ std::optional<Schedule> GapModel::decode(const std::vector<double>& x) const {
   const Problem& cp = *caller_;
   for (std::size_t q = route.size(); q-- > 0;) {
     const Visit& v = cp.visit(original(nodes_[static_cast<std::size_t>(route[q])].visit));
-    latest[q] = std::min(v.window_close, next_latest - p_->t(v.to, next_site) - v.duration);
+    latest[q] = std::min(v.window_close, next_latest - cp.t(v.to, next_site) - v.duration);
     next_latest = latest[q];
     next_site = v.from;
   }
