@@ -163,9 +163,14 @@ TEST(BenchRun, MissingDataSkipsThoseSourcesAndRunsTheRest) {
 TEST(BenchRun, OptwFilesGetGapsToTheKnownValues) {
   EXSCHED_REQUIRE_DATA(data);
   Scratch tmp;
+  // The values and flags come from the test's own CSV, not the shared
+  // known.csv (whose proven flags change as values get proven).
+  write_text(tmp / "known.csv", "instance,set,nodes,value,proven,source\n"
+                                "c101,solomon,100,320,yes,test fixture\n"
+                                "r104,solomon,100,300,no,test fixture\n");
   write_text(tmp / "s.json", R"({"format": "exsched-suite", "version": 1, "name": "optw",
     "instances": [{"family": "optw-solomon", "files": ["optw/solomon/c101.txt", "optw/solomon/r104.txt"]}],
-    "known": "optw/known.csv", "backends": ["hill-climb"], "time_limit_s": 2})");
+    "known": ")" + (tmp / "known.csv").string() + R"(", "backends": ["hill-climb"], "time_limit_s": 2})");
   const Ran r = cli({"bench", "run", (tmp / "s.json").string(), "-o", (tmp / "r.jsonl").string(), "--data",
                      data.string()},
                     tmp.path());
@@ -180,6 +185,7 @@ TEST(BenchRun, OptwFilesGetGapsToTheKnownValues) {
   EXPECT_EQ(recs[0]["instance"], "optw/solomon/c101");
   EXPECT_EQ(recs[0]["known"], 320.0);
   EXPECT_EQ(recs[0]["known_proven"], true);
+  EXPECT_EQ(recs[1]["known"], 300.0);
   EXPECT_EQ(recs[1]["known_proven"], false);
 }
 
