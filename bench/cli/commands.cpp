@@ -69,7 +69,7 @@ void add_backends(CLI::App& app) {
   cmd->add_flag("--options", with_options, "also list each backend's options (name, type, default, description)");
   cmd->callback([] {
     for (const auto& b : backends()) {
-      std::cout << b.name << "\t" << (b.make_gap ? "gap" : "whole") << "\t"
+      std::cout << b.name << "\t" << (b.kind == BackendKind::gap ? "gap" : "whole") << "\t"
                 << (b.exact ? "exact" : "heuristic") << "\t" << b.description << '\n';
       if (with_options) {
         auto s = make_solver(b.name);

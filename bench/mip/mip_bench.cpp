@@ -44,7 +44,9 @@ std::vector<std::pair<std::string, std::string>> g_common;
 
 std::string primal_start_text() {
   if (!g_primal_start.empty()) return g_primal_start;
-  return param_text(make_gap_solver("mip")->options(), {}, "primal-start") + " (the default)";
+  for (const OptionSpec& o : make_gap_solver("mip")->options())
+    if (o.name == "primal-start") return o.default_value + " (the default)";
+  return "?";
 }
 
 // The --set options as a sentence for the summaries (empty without any).

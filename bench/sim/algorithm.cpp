@@ -17,13 +17,13 @@ namespace {
 std::string known_names() {
   std::string s = "informed, uninformed, random, none, no-learning, paper";
   for (const auto& b : backends())
-    if (b.make_gap) s += ", " + b.name + ", informed-" + b.name + ", uninformed-" + b.name;
+    if (b.kind == BackendKind::gap) s += ", " + b.name + ", informed-" + b.name + ", uninformed-" + b.name;
   return s;
 }
 
 bool is_gap_backend(const std::string& name) {
   const BackendInfo* b = find_backend(name);
-  return b != nullptr && static_cast<bool>(b->make_gap);
+  return b != nullptr && b->kind == BackendKind::gap;
 }
 
 [[noreturn]] void unknown(const std::string& name) {

@@ -4,10 +4,10 @@
 #include <algorithm>
 #include <set>
 
-#include "exsched/solvers/backends.hpp"
+#include "exsched/solvers/collaborators.hpp"
 #include "exsched/solvers/pipeline/earliest.hpp"
 #include "exsched/solvers/pipeline/flexibility.hpp"
-#include "exsched/solvers/pipeline/objective.hpp"
+#include "exsched/solvers/objective.hpp"
 #include "exsched/solvers/pipeline/pipeline.hpp"
 
 namespace exsched {
@@ -51,45 +51,41 @@ std::vector<VisitId> draw_random_tasks(const Problem& p, std::mt19937_64& rng, i
 
 namespace {
 
-class RandomExploration final : public Solver {
- public:
-  std::string name() const override { return "random"; }
+struct RandomOptions {
+  RestrictionOptions restriction;
+  int min_tasks = 4;  // Section 6.2: 4 to 7 tasks
+  int max_tasks = 7;
+  std::string request_solver = "exact";
+};
 
-  std::vector<OptionSpec> options() const override {
-    auto specs = restriction_option_specs();
-    using T = OptionSpec::Type;
-    specs.push_back(
-        {"min-tasks", T::integer, "4", "fewest exploration tasks drawn (Section 6.2: 4)", 0, 1000});
-    specs.push_back({"max-tasks", T::integer, "7", "most exploration tasks drawn (Section 6.2: 7)", 0, 1000});
-    specs.push_back(request_solver_option_spec());
-    return specs;
+class RandomExploration final : public Backend<RandomOptions> {
+ public:
+  explicit RandomExploration(const Collaborators& c) : schedulers_(request_schedulers(c)) {
+    using O = RandomOptions;
+    table_.include(restriction_table(), &O::restriction)
+        .number("min-tasks", &O::min_tasks, 0, 1000, "fewest exploration tasks drawn (Section 6.2: 4)")
+        .number("max-tasks", &O::max_tasks, 0, 1000, "most exploration tasks drawn (Section 6.2: 7)");
+    add_request_solver_option(table_, &O::request_solver, schedulers_);
   }
 
-  Result solve(const Problem& p, const SolveOptions& opt) override {
-    const Deadline deadline(opt.time_limit_s);
+  std::string name() const override { return "random"; }
+
+ protected:
+  const OptionTable<RandomOptions>& table() const override { return table_; }
+
+  Result do_solve(const Problem& p, const SolveOptions& opt, const RandomOptions& o, const Deadline& deadline) override {
     Result res;
-    res.backend = name();
-    FlexibilityParams fp;
-    int min_tasks = 4, max_tasks = 7;
-    try {
-      const auto specs = options();
-      validate_params(name(), specs, opt.params);
-      fp = flexibility_params(opt.params);
-      min_tasks = static_cast<int>(param_int(specs, opt.params, "min-tasks"));
-      max_tasks = static_cast<int>(param_int(specs, opt.params, "max-tasks"));
-      if (max_tasks < min_tasks)
-        throw InputError("backend 'random': option 'max-tasks': " + std::to_string(max_tasks) +
-                         " < min-tasks " + std::to_string(min_tasks));
-    } catch (const InputError& e) {
-      return no_schedule(name(), Status::error, e.what(), deadline);
-    }
+    if (o.max_tasks < o.min_tasks)
+      throw InputError("backend 'random': option 'max-tasks': " + std::to_string(o.max_tasks) + " < min-tasks " +
+                       std::to_string(o.min_tasks));
+    const FlexibilityParams fp = flexibility_params(o.restriction);
+    const int min_tasks = o.min_tasks, max_tasks = o.max_tasks;
     EarliestOptions search{opt.node_limit, &deadline, false};
     const RestrictedRequests rr = restrict_requests(p, fp, search);
     res.stats["f"] = rr.f;
     if (rr.status != Status::optimal) {
       res.status = rr.status;
       res.message = "request restriction: " + rr.message;
-      res.wall_time_s = deadline.elapsed_s();
       return res;
     }
     std::mt19937_64 rng(opt.seed);
@@ -106,12 +102,12 @@ class RandomExploration final : public Solver {
           {v, std::max(p.visit(v).window_open, rb.t_begin), std::min(p.visit(v).window_close, rb.t_end)});
     const Deadline half(deadline.remaining_s() / 2.0);
     search.deadline = &half;
-    EarliestResult er = schedule_requests(p, all, search, opt.params);
+    EarliestResult er = schedule_requests(p, all, search, schedulers_, o.request_solver);
     res.stats["nodes"] = static_cast<double>(er.nodes + rr.nodes);
     bool with_tasks = !er.route.empty();
     if (!with_tasks) {
       search.deadline = &deadline;
-      er = schedule_requests(p, rr.windows, search, opt.params);
+      er = schedule_requests(p, rr.windows, search, schedulers_, o.request_solver);
       res.stats["nodes"] += static_cast<double>(er.nodes);
     }
     res.stats["tasks"] = with_tasks ? static_cast<double>(tasks.size()) : 0.0;
@@ -125,13 +121,18 @@ class RandomExploration final : public Solver {
       res.schedule.routes = {Route{std::move(er.route)}};
       res.objective = evaluate_objectives(p, res.schedule);
     }
-    res.wall_time_s = deadline.elapsed_s();
     return res;
   }
+
+ private:
+  std::vector<RequestScheduler> schedulers_;
+  OptionTable<RandomOptions> table_;
 };
 
 }  // namespace
 
-std::unique_ptr<Solver> make_random_exploration() { return std::make_unique<RandomExploration>(); }
+std::unique_ptr<Solver> make_random_exploration(const Collaborators& c) {
+  return std::make_unique<RandomExploration>(c);
+}
 
 }  // namespace exsched

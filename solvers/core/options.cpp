@@ -1,20 +1,11 @@
 #include "exsched/solvers/options.hpp"
 
-#include <algorithm>
 #include <charconv>
 #include <cmath>
 
-#include "exsched/problem/types.hpp"
-
 namespace exsched {
 
-namespace {
-
-const OptionSpec& spec_of(const std::vector<OptionSpec>& specs, const std::string& name) {
-  for (const auto& s : specs)
-    if (s.name == name) return s;
-  throw InputError("internal: option '" + name + "' is not declared");
-}
+namespace option_detail {
 
 bool parse_bool(const std::string& v, bool& out) {
   if (v == "true" || v == "1" || v == "yes" || v == "on") return out = true, true;
@@ -40,15 +31,37 @@ bool parse_int(const std::string& v, long long& out) {
   return !v.empty() && r.ec == std::errc() && r.ptr == e;
 }
 
-const std::string& value_or_default(const OptionSpec& s, const Params& p) {
-  auto it = p.find(s.name);
-  return it == p.end() ? s.default_value : it->second;
+std::string format_number(double v) {
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);  // shortest form that reads back exactly
+  return std::string(buf, r.ptr);
+}
+
+}  // namespace option_detail
+
+namespace {
+
+// "[1, 10]" with the bounds as a person writes them ("inf" for an open end).
+std::string bound_text(double x) {
+  if (x >= 1e299) return "inf";
+  if (x <= -1e299) return "-inf";
+  return option_detail::format_number(x);
+}
+
+std::string range_text(const OptionSpec& s) {
+  std::string out = "[";
+  out += bound_text(s.min);
+  out += ", ";
+  out += bound_text(s.max);
+  out += "]";
+  return out;
 }
 
 }  // namespace
 
 void validate_params(const std::string& backend, const std::vector<OptionSpec>& specs,
                      const Params& params) {
+  using namespace option_detail;
   for (const auto& [k, v] : params) {
     const OptionSpec* s = nullptr;
     for (const auto& c : specs)
@@ -70,16 +83,13 @@ void validate_params(const std::string& backend, const std::vector<OptionSpec>& 
         long long x;
         if (!parse_int(v, x)) throw InputError(where + ": expected an integer, got '" + v + "'");
         if (static_cast<double>(x) < s->min || static_cast<double>(x) > s->max)
-          throw InputError(where + ": " + v + " is out of range [" + std::to_string(s->min) + ", " +
-                           std::to_string(s->max) + "]");
+          throw InputError(where + ": " + v + " is out of range " + range_text(*s));
         break;
       }
       case OptionSpec::Type::real: {
         double x;
         if (!parse_double(v, x)) throw InputError(where + ": expected a number, got '" + v + "'");
-        if (x < s->min || x > s->max)
-          throw InputError(where + ": " + v + " is out of range [" + std::to_string(s->min) + ", " +
-                           std::to_string(s->max) + "]");
+        if (x < s->min || x > s->max) throw InputError(where + ": " + v + " is out of range " + range_text(*s));
         break;
       }
       case OptionSpec::Type::text:
@@ -91,28 +101,6 @@ void validate_params(const std::string& backend, const std::vector<OptionSpec>& 
         break;
     }
   }
-}
-
-double param_real(const std::vector<OptionSpec>& specs, const Params& p, const std::string& name) {
-  double x = 0;
-  const auto& s = spec_of(specs, name);
-  if (!parse_double(value_or_default(s, p), x)) throw InputError("option '" + name + "': not a number");
-  return x;
-}
-long long param_int(const std::vector<OptionSpec>& specs, const Params& p, const std::string& name) {
-  long long x = 0;
-  const auto& s = spec_of(specs, name);
-  if (!parse_int(value_or_default(s, p), x)) throw InputError("option '" + name + "': not an integer");
-  return x;
-}
-bool param_bool(const std::vector<OptionSpec>& specs, const Params& p, const std::string& name) {
-  bool b = false;
-  const auto& s = spec_of(specs, name);
-  if (!parse_bool(value_or_default(s, p), b)) throw InputError("option '" + name + "': not a boolean");
-  return b;
-}
-std::string param_text(const std::vector<OptionSpec>& specs, const Params& p, const std::string& name) {
-  return value_or_default(spec_of(specs, name), p);
 }
 
 }  // namespace exsched

@@ -2,6 +2,7 @@
 
 #include <iostream>
 #include <mutex>
+#include <new>
 
 #include "exsched/solvers/log.hpp"
 
@@ -40,11 +41,36 @@ bool has_schedule(const Result& r) {
   }
 }
 
-Result no_schedule(const std::string& backend, Status status, std::string message, const Deadline& clock) {
+Result no_schedule(const std::string& backend, Status status, std::string message) {
   Result r;
   r.status = status;
   r.backend = backend;
   r.message = std::move(message);
+  return r;
+}
+
+Result Solver::solve(const Problem& p, const SolveOptions& opt) {
+  const Deadline clock(opt.time_limit_s);
+  Result r;
+  try {
+    validate_params(name(), options(), opt.params);
+    if (const Support s = supports(p); !s.ok) {
+      r = no_schedule(name(), Status::unsupported, s.reason);
+    } else {
+      r = solve_checked(p, opt, clock);
+      if (has_schedule(r) && r.objective.size() != p.objectives.size())
+        r = no_schedule(name(), Status::error,
+                        "internal: the backend reported " + std::to_string(r.objective.size()) +
+                            " objective values for " + std::to_string(p.objectives.size()) + " objectives");
+    }
+  } catch (const InputError& e) {
+    r = no_schedule(name(), Status::error, e.what());
+  } catch (const std::bad_alloc&) {
+    r = no_schedule(name(), Status::error, "out of memory");
+  } catch (const std::exception& e) {
+    r = no_schedule(name(), Status::error, std::string("internal error: ") + e.what());
+  }
+  r.backend = name();
   r.wall_time_s = clock.elapsed_s();
   return r;
 }

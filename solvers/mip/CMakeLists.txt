@@ -2,7 +2,7 @@
 # a lower layer builds and tests without the ones above it:
 #   exsched_lp   the LP layer (LpModel, bounded dual/primal simplex, basis LU)
 #   exsched_mip  MIP models, branch-and-bound, cuts, MPS, CBC/GLPK adapters
-#   (backends)   the `mip`, `cbc`, `glpk` gap backends, compiled into exsched_solvers
+#   exsched_mip_backends  the `mip`, `cbc`, `glpk` gap backends and the request MIP scheduler
 pkg_check_modules(EXSCHED_CBC REQUIRED IMPORTED_TARGET GLOBAL cbc)
 find_path(EXSCHED_GLPK_INCLUDE glpk.h REQUIRED)  # cached: the tests use it too
 find_library(EXSCHED_GLPK_LIB glpk REQUIRED)
@@ -13,6 +13,7 @@ endforeach()
 
 add_library(exsched_lp STATIC
   ${CMAKE_CURRENT_SOURCE_DIR}/lp/lp_model.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/lp/mip_model.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/lp/basis_factor.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/lp/simplex_state.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/lp/dual_simplex.cpp
@@ -53,8 +54,11 @@ target_include_directories(exsched_mip PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/includ
 target_link_libraries(exsched_mip PUBLIC exsched_lp exsched_mip_reference exsched::problems
   PRIVATE exsched_warnings)
 
-# The backends, compiled into exsched_solvers (they use the registry).
-target_sources(exsched_solvers PRIVATE
+# The backends (the contract's layer: they see the pipeline's exact request
+# search, which the request MIP falls back to, and nothing above it).
+add_library(exsched_mip_backends
   ${CMAKE_CURRENT_SOURCE_DIR}/backends/gap_backend.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/backends/request_scheduler.cpp)
-target_link_libraries(exsched_solvers PUBLIC exsched_mip)
+target_link_libraries(exsched_mip_backends PUBLIC exsched_mip exsched_pipeline exsched_solver_core
+  PRIVATE exsched_warnings)
+target_link_libraries(exsched_solvers PUBLIC exsched_mip_backends)

@@ -1,6 +1,5 @@
-# solvers/orienteering: the OPTW heuristics `ils` and `sails` (gap backends).
-target_include_directories(exsched_solvers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_sources(exsched_solvers PRIVATE
+# exsched_orienteering: the OPTW heuristics `ils` and `sails` (gap backends).
+add_library(exsched_orienteering
   ${CMAKE_CURRENT_SOURCE_DIR}/gap_data.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/tour.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/solution.cpp
@@ -11,3 +10,6 @@ target_sources(exsched_solvers PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/local_search.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/ils.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/sails.cpp)
+target_include_directories(exsched_orienteering PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(exsched_orienteering PUBLIC exsched_solver_core PRIVATE exsched_warnings)
+target_link_libraries(exsched_solvers PUBLIC exsched_orienteering)

@@ -79,11 +79,10 @@ bool Incumbent::offer(const Solution& s, double v) {
   return true;
 }
 
-std::optional<Result> prepare_start(Solution& current, const SolveOptions& opt, const std::string& backend,
-                                    const Deadline& clock) {
+std::optional<Result> prepare_start(Solution& current, const SolveOptions& opt, const std::string& backend) {
   if (!current.feasible())
     return no_schedule(backend, Status::infeasible,
-                       "the robot cannot reach its end site within its interval of operation", clock);
+                       "the robot cannot reach its end site within its interval of operation");
   if (opt.incumbent && !load_incumbent(current, *opt.incumbent))
     log(opt.log_level, LogLevel::warning, backend + ": the given incumbent is not a valid start; ignored");
   return std::nullopt;
@@ -98,7 +97,7 @@ std::optional<Status> stop_reason(const Incumbent& inc, double bound, const Dead
 }
 
 Result make_result(const std::string& backend, const Problem& p, const Incumbent& inc, Status status,
-                   std::map<std::string, double> stats, const Deadline& clock, std::string message) {
+                   std::map<std::string, double> stats, std::string message) {
   Result r;
   r.status = status;
   r.backend = backend;
@@ -130,7 +129,6 @@ Result make_result(const std::string& backend, const Problem& p, const Incumbent
   stats["candidates"] = static_cast<double>(best.data().candidates().size());
   r.stats = std::move(stats);
   r.message = std::move(message);
-  r.wall_time_s = clock.elapsed_s();
   return r;
 }
 

@@ -21,13 +21,13 @@
 // (docs/orienteering.md): the paper's S and R are deterministic, and on tours
 // of ~10 visits R grows to n/3 ~ 33, so most shakes empty the tour and the
 // same greedy tour is rebuilt over and over. By default the shake starts at a
-// random position of each tour (random_start), R also returns to 1 when it
-// reaches the size of the smallest tour (r_below_tour_size), and after
-// `restart_best` idle iterations the search continues from the best solution.
+// random position of each tour (random-start), R also returns to 1 when it
+// reaches the size of the smallest tour (r-below-tour-size), and after
+// `restart-best` idle iterations the search continues from the best solution.
 // In the ratio, Shift counts as at least the visit's duration and equal ratios
-// are broken at random (duration_floor, random_ties; insertion.hpp): a hallway
+// are broken at random (duration-floor, random-ties; insertion.hpp): a hallway
 // traversal on the robot's path costs no time and would otherwise always go
-// in first. The insertion step also inserts chains of up to chain_length
+// in first. The insertion step also inserts chains of up to chain-length
 // traversals, each starting where the one before it ends, as one unit
 // (insertion.hpp): the good office tours are such chains of hallways, each
 // poor alone. Every random choice draws from one std::mt19937_64 seeded with
@@ -40,7 +40,7 @@
 #include "exsched/orienteering/insertion.hpp"
 #include "exsched/orienteering/shake.hpp"
 #include "exsched/orienteering/timing.hpp"
-#include "exsched/solvers/backends.hpp"
+#include "exsched/solvers/collaborators.hpp"
 #include "exsched/solvers/log.hpp"
 
 namespace exsched {
@@ -49,78 +49,72 @@ namespace {
 
 using namespace orienteering;
 
-class IlsSolver final : public Solver {
+struct IlsOptions {
+  long long max_no_improve = 1000;
+  long long remove_divisor = 3;
+  bool random_start = true;
+  bool r_below_tour_size = true;
+  long long restart_best = 10;
+  bool duration_floor = true;
+  bool random_ties = true;
+  long long chain_length = 4;
+};
+
+class IlsSolver final : public Backend<IlsOptions> {
  public:
   std::string name() const override { return "ils"; }
-
-  std::vector<OptionSpec> options() const override {
-    return {
-        {"max_no_improve", OptionSpec::Type::integer, "1000",
-         "stop after this many shake-insert iterations without a better solution (the paper: 150)", 1, 1e9},
-        {"remove_divisor", OptionSpec::Type::integer, "3",
-         "the removal length R returns to 1 when it reaches n / (remove_divisor * m), n visits and m "
-         "robots (the paper's 3)",
-         1, 1e6},
-        {"random_start", OptionSpec::Type::boolean, "true",
-         "the shake starts at a uniformly random position of each tour (seeded) instead of at S (the "
-         "paper: false); the deterministic S and R cycle and rebuild the same tours",
-         0, 1},
-        {"r_below_tour_size", OptionSpec::Type::boolean, "true",
-         "R also returns to 1 when it reaches the size of the smallest tour, so that a shake never "
-         "empties a tour (the paper: false)",
-         0, 1},
-        {"restart_best", OptionSpec::Type::integer, "10",
-         "after this many iterations in a row without a better solution, continue from the best one "
-         "(0: never, the paper)",
-         0, 1e9},
-        {"duration_floor", OptionSpec::Type::boolean, "true",
-         "the ratio divides by max(Shift, duration of the visit) (the paper: Shift); a traversal on the "
-         "robot's path has Shift 0 and would otherwise always go first",
-         0, 1},
-        {"random_ties", OptionSpec::Type::boolean, "true",
-         "with duration_floor, equal ratios are broken uniformly at random (seeded); false: the smaller "
-         "Shift wins",
-         0, 1},
-        {"chain_length", OptionSpec::Type::integer, "4",
-         "the insertion step also inserts chains of 2..chain_length traversals (each starting where the "
-         "one before it ends, at most one of a mutex group) as one unit, rated by (chain reward)^2 / "
-         "Shift, with duration_floor Shift at least the chain's duration (1: one visit at a time, the "
-         "paper)",
-         1, 8},
-    };
-  }
-
   Support supports(const Problem& p) const override { return gap_support(p); }
 
-  Result solve(const Problem& p, const SolveOptions& opt) override {
-    const Deadline clock(opt.time_limit_s);
-    if (const Support s = supports(p); !s.ok) return no_schedule(name(), Status::unsupported, s.reason, clock);
-    long long max_no_improve = 0, divisor = 0, restart_best = 0, chain_length = 1;
-    bool random_start = false, r_below_tour_size = false, random_ties = false;
+ protected:
+  const OptionTable<IlsOptions>& table() const override {
+    static const OptionTable<IlsOptions> built = [] {
+      using O = IlsOptions;
+      OptionTable<O> t;
+      t.number("max-no-improve", &O::max_no_improve, 1, 1e9,
+               "stop after this many shake-insert iterations without a better solution (the paper: 150)")
+          .number("remove-divisor", &O::remove_divisor, 1, 1e6,
+                  "the removal length R returns to 1 when it reaches n / (remove-divisor * m), n visits and m "
+                  "robots (the paper's 3)")
+          .flag("random-start", &O::random_start,
+                "the shake starts at a uniformly random position of each tour (seeded) instead of at S (the "
+                "paper: false); the deterministic S and R cycle and rebuild the same tours")
+          .flag("r-below-tour-size", &O::r_below_tour_size,
+                "R also returns to 1 when it reaches the size of the smallest tour, so that a shake never "
+                "empties a tour (the paper: false)")
+          .number("restart-best", &O::restart_best, 0, 1e9,
+                  "after this many iterations in a row without a better solution, continue from the best one "
+                  "(0: never, the paper)")
+          .flag("duration-floor", &O::duration_floor,
+                "the ratio divides by max(Shift, duration of the visit) (the paper: Shift); a traversal on the "
+                "robot's path has Shift 0 and would otherwise always go first")
+          .flag("random-ties", &O::random_ties,
+                "with duration-floor, equal ratios are broken uniformly at random (seeded); false: the smaller "
+                "Shift wins")
+          .number("chain-length", &O::chain_length, 1, 8,
+                  "the insertion step also inserts chains of 2..chain-length traversals (each starting where the "
+                  "one before it ends, at most one of a mutex group) as one unit, rated by (chain reward)^2 / "
+                  "Shift, with duration-floor Shift at least the chain's duration (1: one visit at a time, the "
+                  "paper)");
+      return t;
+    }();
+    return built;
+  }
+
+  Result do_solve(const Problem& p, const SolveOptions& opt, const IlsOptions& o, const Deadline& clock) override {
+    const long long max_no_improve = opt.idle_limit >= 0 ? std::max<long long>(1, opt.idle_limit) : o.max_no_improve;
+    const long long divisor = o.remove_divisor, restart_best = o.restart_best;
+    const bool random_start = o.random_start, r_below_tour_size = o.r_below_tour_size, random_ties = o.random_ties;
     InsertOptions ins;
     ins.skip_misfits = true;  // a visit that fits nowhere is not tried again in the same step (insertion.hpp)
-    try {
-      const auto specs = options();
-      validate_params(name(), specs, opt.params);
-      max_no_improve = param_int(specs, opt.params, "max_no_improve");
-      divisor = param_int(specs, opt.params, "remove_divisor");
-      random_start = param_bool(specs, opt.params, "random_start");
-      r_below_tour_size = param_bool(specs, opt.params, "r_below_tour_size");
-      restart_best = param_int(specs, opt.params, "restart_best");
-      ins.shift_at_least_duration = param_bool(specs, opt.params, "duration_floor");
-      random_ties = param_bool(specs, opt.params, "random_ties");
-      chain_length = param_int(specs, opt.params, "chain_length");
-    } catch (const InputError& e) {
-      return no_schedule(name(), Status::error, e.what(), clock);
-    }
+    ins.shift_at_least_duration = o.duration_floor;
 
     const GapData data(p);
-    const Chains chains(data, static_cast<std::size_t>(chain_length));
+    const Chains chains(data, static_cast<std::size_t>(o.chain_length));
     if (!chains.empty()) ins.chains = &chains;
     const std::vector<Node> order = bounded_order(data);  // the same for every insertion step
     ins.order = &order;
     Solution current(data);
-    if (auto failed = prepare_start(current, opt, name(), clock)) return std::move(*failed);
+    if (auto failed = prepare_start(current, opt, name())) return std::move(*failed);
 
     Incumbent inc(current, value(current), clock);
     std::mt19937_64 rng(opt.seed);
@@ -181,12 +175,12 @@ class IlsSolver final : public Solver {
                         {"insertions", inserted},
                         {"removals", removed},
                         {"restarts", static_cast<double>(restarts)}},
-                       clock, "");
+                       "");
   }
 };
 
 }  // namespace
 
-std::unique_ptr<Solver> make_ils() { return std::make_unique<IlsSolver>(); }
+std::unique_ptr<Solver> make_ils(const Collaborators&) { return std::make_unique<IlsSolver>(); }
 
 }  // namespace exsched

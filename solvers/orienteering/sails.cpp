@@ -33,7 +33,7 @@
 #include "exsched/orienteering/local_search.hpp"
 #include "exsched/orienteering/shake.hpp"
 #include "exsched/orienteering/timing.hpp"
-#include "exsched/solvers/backends.hpp"
+#include "exsched/solvers/collaborators.hpp"
 #include "exsched/solvers/log.hpp"
 
 namespace exsched {
@@ -43,66 +43,53 @@ namespace {
 using namespace orienteering;
 
 struct SailsParams {
-  long long max_no_improve;
-  double initial_temperature;
-  double cooling;
-  double final_temperature;
-  double perturb_max;
-  long long max_chain;
-  double insert_noise;
-  double tabu_repair;
+  long long max_no_improve = 10000;
+  double initial_temperature = 0.3;
+  double cooling = 0.995;
+  double final_temperature = 0.01;
+  double perturb_max = 0.8;
+  long long max_chain = 3;
+  double insert_noise = 0.5;
+  double tabu_repair = 0.5;
 };
 
-class SailsSolver final : public Solver {
+class SailsSolver final : public Backend<SailsParams> {
  public:
   std::string name() const override { return "sails"; }
-
-  std::vector<OptionSpec> options() const override {
-    using T = OptionSpec::Type;
-    return {
-        {"max_no_improve", T::integer, "10000",
-         "stop after this many iterations without a better best solution", 1, 1e12},
-        {"initial_temperature", T::real, "0.3",
-         "T0 as a multiple of the mean reward of a usable visit (0: accept no worse solution)", 0, 1e6},
-        {"cooling", T::real, "0.995", "T is multiplied by this after every iteration", 0, 1},
-        {"final_temperature", T::real, "0.01",
-         "reheat to T0 and restart from the best once T < final_temperature * T0", 0, 1},
-        {"perturb_max", T::real, "0.8",
-         "the perturbation removes up to this fraction of a tour's visits (at least one)", 0, 1},
-        {"max_chain", T::integer, "3", "longest chain of visits the relocate move moves", 1, 100},
-        {"insert_noise", T::real, "0.5",
-         "after a perturbation, each insertion ratio is scaled by a random factor in [1 - noise, 1]", 0, 1},
-        {"tabu_repair", T::real, "0.5",
-         "probability that the visits a perturbation removed may not come back in the repair that "
-         "follows it (the local search may re-insert them later)",
-         0, 1},
-    };
-  }
-
   Support supports(const Problem& p) const override { return gap_support(p); }
 
-  Result solve(const Problem& p, const SolveOptions& opt) override {
-    const Deadline clock(opt.time_limit_s);
-    if (const Support s = supports(p); !s.ok) return no_schedule(name(), Status::unsupported, s.reason, clock);
-    SailsParams prm{};
-    try {
-      const auto specs = options();
-      validate_params(name(), specs, opt.params);
-      prm = {param_int(specs, opt.params, "max_no_improve"),
-             param_real(specs, opt.params, "initial_temperature"),
-             param_real(specs, opt.params, "cooling"),
-             param_real(specs, opt.params, "final_temperature"),
-             param_real(specs, opt.params, "perturb_max"),
-             param_int(specs, opt.params, "max_chain"),
-             param_real(specs, opt.params, "insert_noise"),
-             param_real(specs, opt.params, "tabu_repair")};
-    } catch (const InputError& e) {
-      return no_schedule(name(), Status::error, e.what(), clock);
-    }
+ protected:
+  const OptionTable<SailsParams>& table() const override {
+    static const OptionTable<SailsParams> built = [] {
+      using O = SailsParams;
+      OptionTable<O> t;
+      t.number("max-no-improve", &O::max_no_improve, 1, 1e12,
+               "stop after this many iterations without a better best solution")
+          .number("initial-temperature", &O::initial_temperature, 0, 1e6,
+                  "T0 as a multiple of the mean reward of a usable visit (0: accept no worse solution)")
+          .number("cooling", &O::cooling, 0, 1, "T is multiplied by this after every iteration")
+          .number("final-temperature", &O::final_temperature, 0, 1,
+                  "reheat to T0 and restart from the best once T < final-temperature * T0")
+          .number("perturb-max", &O::perturb_max, 0, 1,
+                  "the perturbation removes up to this fraction of a tour's visits (at least one)")
+          .number("max-chain", &O::max_chain, 1, 100, "longest chain of visits the relocate move moves")
+          .number("insert-noise", &O::insert_noise, 0, 1,
+                  "after a perturbation, each insertion ratio is scaled by a random factor in [1 - noise, 1]")
+          .number("tabu-repair", &O::tabu_repair, 0, 1,
+                  "probability that the visits a perturbation removed may not come back in the repair that "
+                  "follows it (the local search may re-insert them later)");
+      return t;
+    }();
+    return built;
+  }
+
+  Result do_solve(const Problem& p, const SolveOptions& opt, const SailsParams& given, const Deadline& clock) override {
+    SailsParams prm = given;
+    if (opt.idle_limit >= 0) prm.max_no_improve = std::max<long long>(1, opt.idle_limit);
 
     const GapData data(p);
     Solution current(data);
-    if (auto failed = prepare_start(current, opt, name(), clock)) return std::move(*failed);
+    if (auto failed = prepare_start(current, opt, name())) return std::move(*failed);
 
     std::mt19937_64 rng(opt.seed);
     LocalSearchOptions ls;
@@ -182,12 +169,12 @@ class SailsSolver final : public Solver {
                         {"two_opt_moves", counts.two_opt},
                         {"swap_moves", counts.swap},
                         {"relocate_moves", counts.relocate}},
-                       clock, "");
+                       "");
   }
 };
 
 }  // namespace
 
-std::unique_ptr<Solver> make_sails() { return std::make_unique<SailsSolver>(); }
+std::unique_ptr<Solver> make_sails(const Collaborators&) { return std::make_unique<SailsSolver>(); }
 
 }  // namespace exsched

@@ -5,68 +5,52 @@
 #include <sstream>
 #include <utility>
 
-#include "exsched/mip/request_scheduler.hpp"
-#include "exsched/solvers/backends.hpp"
 #include "exsched/solvers/log.hpp"
 #include "exsched/solvers/pipeline/earliest.hpp"
 #include "exsched/solvers/pipeline/gaps.hpp"
-#include "exsched/solvers/pipeline/objective.hpp"
+#include "exsched/solvers/objective.hpp"
 #include "exsched/solvers/solver.hpp"
 
 namespace exsched {
 
-std::vector<OptionSpec> restriction_option_specs() {
-  using T = OptionSpec::Type;
-  return {
-      {"minlength", T::real, "2", "minutes kept around a single best instant (Eq. 1); Eq. 2's unit of length",
-       1e-6, 1e9},
-      {"flex-step", T::real, "0.1",
-       "step by which the flexibility f of Eq. 2 is raised until the requests fit", 1e-6, 1e9},
-      {"resolution", T::real, "0.25", "grid step (minutes) of the Eq. 2 endpoint search", 1e-6, 1e9},
-  };
+const OptionTable<RestrictionOptions>& restriction_table() {
+  static const OptionTable<RestrictionOptions> built = [] {
+    using O = RestrictionOptions;
+    OptionTable<O> t;
+    t.number("minlength", &O::minlength, 1e-6, 1e9,
+             "minutes kept around a single best instant (Eq. 1); Eq. 2's unit of length")
+        .number("flex-step", &O::flex_step, 1e-6, 1e9,
+                "step by which the flexibility f of Eq. 2 is raised until the requests fit")
+        .number("resolution", &O::resolution, 1e-6, 1e9, "grid step (minutes) of the Eq. 2 endpoint search");
+    return t;
+  }();
+  return built;
 }
 
-namespace {
-// The request schedulers of --request-solver, by option value.
-struct RequestSolver {
-  const char* name;
-  std::optional<MipEngine> mip;  // none: the exact order search
-};
-constexpr RequestSolver kRequestSolvers[] = {
-    {"exact", std::nullopt}, {"mip", MipEngine::ours}, {"cbc", MipEngine::cbc}, {"glpk", MipEngine::glpk}};
-}  // namespace
-
-OptionSpec request_solver_option_spec() {
-  std::vector<std::string> names;
-  for (const RequestSolver& r : kRequestSolvers) names.emplace_back(r.name);
-  return OptionSpec::one_of("request-solver", "exact",
-                            "how requests are scheduled as early as possible: exact (search over orders), mip "
-                            "(the request MIP by our branch-and-bound), cbc or glpk (the same MIP by CBC or GLPK)",
-                            std::move(names));
-}
-
-std::vector<OptionSpec> pipeline_option_specs() {
-  auto specs = restriction_option_specs();
-  specs.push_back(request_solver_option_spec());
-  return specs;
-}
-
-FlexibilityParams flexibility_params(const Params& params) {
-  const auto specs = restriction_option_specs();
+FlexibilityParams flexibility_params(const RestrictionOptions& o) {
   FlexibilityParams fp;
-  fp.restrict.minlength = param_real(specs, params, "minlength");
-  fp.restrict.resolution = param_real(specs, params, "resolution");
-  fp.flex_step = param_real(specs, params, "flex-step");
+  fp.restrict.minlength = o.minlength;
+  fp.restrict.resolution = o.resolution;
+  fp.flex_step = o.flex_step;
   return fp;
 }
 
-EarliestResult schedule_requests(const Problem& p, std::span<const TimedVisit> visits,
-                                 const EarliestOptions& options, const Params& params) {
-  const std::string which = param_text({request_solver_option_spec()}, params, "request-solver");
-  for (const RequestSolver& r : kRequestSolvers)
-    if (which == r.name && r.mip) return schedule_earliest_mip(p, visits, options, *r.mip);
-  // "exact", the default (validate_params has rejected anything else)
-  return schedule_earliest(p, visits, options);
+std::vector<RequestScheduler> request_schedulers(const Collaborators& c) {
+  std::vector<RequestScheduler> out = {
+      {"exact", "search over orders",
+       [](const Problem& p, std::span<const TimedVisit> v, const EarliestOptions& o) {
+         return schedule_earliest(p, v, o);
+       }}};
+  for (const RequestScheduler& r : c.request_schedulers)
+    if (r.name != "exact") out.push_back(r);
+  return out;
+}
+
+EarliestResult schedule_requests(const Problem& p, std::span<const TimedVisit> visits, const EarliestOptions& options,
+                                 const std::vector<RequestScheduler>& schedulers, const std::string& name) {
+  for (const RequestScheduler& r : schedulers)
+    if (r.name == name) return r.run(p, visits, options);
+  throw InputError("request-solver: unknown scheduler '" + name + "'");
 }
 
 std::uint64_t gap_seed(std::uint64_t seed, std::size_t gap) {
@@ -78,52 +62,47 @@ std::uint64_t gap_seed(std::uint64_t seed, std::size_t gap) {
 
 namespace {
 
+struct PipelineOptions {
+  RestrictionOptions restriction;
+  std::string request_solver = "exact";
+};
+
 class Pipeline final : public Solver {
  public:
-  Pipeline(std::string name, std::unique_ptr<Solver> gap) : name_(std::move(name)), gap_(std::move(gap)) {}
+  Pipeline(std::string name, std::unique_ptr<Solver> gap, const Collaborators& c)
+      : name_(std::move(name)), gap_(std::move(gap)), schedulers_(request_schedulers(c)) {
+    own_.include(restriction_table(), &PipelineOptions::restriction);
+    add_request_solver_option(own_, &PipelineOptions::request_solver, schedulers_);
+    specs_ = own_.specs();
+    if (gap_)
+      for (const auto& s : gap_->options()) specs_.push_back(s);
+  }
 
   std::string name() const override { return name_; }
-
-  std::vector<OptionSpec> options() const override {
-    auto specs = pipeline_option_specs();
-    if (gap_)
-      for (auto& s : gap_->options()) specs.push_back(s);
-    return specs;
-  }
+  const std::vector<OptionSpec>& options() const override { return specs_; }
 
   Support supports(const Problem& p) const override {
     if (gap_ && !p.has_required()) return gap_->supports(p);
     return {};
   }
 
-  Result solve(const Problem& p, const SolveOptions& opt) override {
-    const Deadline deadline(opt.time_limit_s);
-    Result res;
-    res.backend = name_;
+ private:
+  Result solve_checked(const Problem& p, const SolveOptions& opt, const Deadline& deadline) override {
+    // The options are the pipeline's own, then the gap backend's (validated together).
+    Params own;
     SolveOptions gap_opt = opt;
     gap_opt.params.clear();
     gap_opt.incumbent.reset();
-    try {
-      validate_params(name_, options(), opt.params);
-      if (gap_) {
-        const auto own = gap_->options();
-        for (const auto& [k, v] : opt.params)
-          for (const auto& s : own)
-            if (s.name == k) gap_opt.params[k] = v;
-      }
-    } catch (const InputError& e) {
-      return no_schedule(name_, Status::error, e.what(), deadline);
+    for (const auto& [k, v] : opt.params) {
+      bool mine = false;
+      for (const auto& s : own_.specs()) mine = mine || s.name == k;
+      (mine ? own : gap_opt.params)[k] = v;
     }
-    if (!p.has_required())
-      res = solve_single_gap(p, gap_opt, deadline);
-    else
-      res = solve_with_requests(p, opt, gap_opt, deadline);
-    res.backend = name_;
-    res.wall_time_s = deadline.elapsed_s();
-    return res;
+    const PipelineOptions po = own_.values(own);
+    if (!p.has_required()) return solve_single_gap(p, gap_opt, deadline);
+    return solve_with_requests(p, opt, po, gap_opt, deadline);
   }
 
- private:
   // A problem without requests is one gap: the gap backend gets the problem itself.
   Result solve_single_gap(const Problem& p, SolveOptions gap_opt, const Deadline& deadline) const {
     Result r;
@@ -144,12 +123,12 @@ class Pipeline final : public Solver {
     return r;
   }
 
-  Result solve_with_requests(const Problem& p, const SolveOptions& opt, SolveOptions gap_opt,
-                             const Deadline& deadline) const {
+  Result solve_with_requests(const Problem& p, const SolveOptions& opt, const PipelineOptions& po,
+                             SolveOptions gap_opt, const Deadline& deadline) const {
     Result res;
     const EarliestOptions search{opt.node_limit, &deadline, false};
     // Step 1 (Eqs. 1-2): restricted windows jointly feasible, with the final f.
-    const RestrictedRequests rr = restrict_requests(p, flexibility_params(opt.params), search);
+    const RestrictedRequests rr = restrict_requests(p, flexibility_params(po.restriction), search);
     res.stats["f"] = rr.f;
     res.stats["f_values_tried"] = rr.f_values_tried;
     if (rr.status != Status::optimal) {
@@ -158,7 +137,7 @@ class Pipeline final : public Solver {
       return res;
     }
     // Step 2: the requests as early as possible inside the restricted windows.
-    const EarliestResult er = schedule_requests(p, rr.windows, search, opt.params);
+    const EarliestResult er = schedule_requests(p, rr.windows, search, schedulers_, po.request_solver);
     res.stats["request_orders_explored"] = static_cast<double>(er.orders);
     res.stats["request_nodes"] = static_cast<double>(er.nodes + rr.nodes);
     if (er.route.empty()) {
@@ -222,12 +201,15 @@ class Pipeline final : public Solver {
 
   std::string name_;
   std::unique_ptr<Solver> gap_;
+  std::vector<RequestScheduler> schedulers_;
+  OptionTable<PipelineOptions> own_;
+  std::vector<OptionSpec> specs_;
 };
 
 }  // namespace
 
-std::unique_ptr<Solver> make_pipeline(const std::string& name, std::unique_ptr<Solver> gap) {
-  return std::make_unique<Pipeline>(name, std::move(gap));
+std::unique_ptr<Solver> make_pipeline(const std::string& name, std::unique_ptr<Solver> gap, const Collaborators& c) {
+  return std::make_unique<Pipeline>(name, std::move(gap), c);
 }
 
 }  // namespace exsched

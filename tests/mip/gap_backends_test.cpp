@@ -454,7 +454,7 @@ TEST(GapBackends, LongPathCutsCutEveryInfeasiblePath) {
 // branched first, the tree's c-MIR rounds off, the rounding heuristic
 // without its ils polish. Each reaches the brute-force optimum.
 TEST(GapBackends, SearchOptionsKeepTheOptimum) {
-  const Params variants[] = {{{"visits-first", "true"}}, {{"mir-in-tree", "false"}}, {{"polish", "false"}},
+  const Params variants[] = {{{"visits-first", "true"}}, {{"mir-in-tree", "false"}}, {{"polish", "none"}},
                              {{"strong-branching", "5"}}, {{"lp-exact-row-weights", "false"}}, {{"backtrack", "1"}},
                              {{"polish-idle", "200"}}};
   for (const Params& v : variants)
@@ -480,7 +480,7 @@ TEST(GapBackends, IterationSplitAddsUp) {
     const Problem p = random_gap(69'000 + static_cast<std::uint64_t>(k), mixed_shape(k, 14 + k % 5));
     SCOPED_TRACE(p.name);
     SolveOptions o;
-    o.params = {{"formulation", "time-flow"}, {"primal-start", "none"}, {"polish", "false"}, {"strong-branching", "0"}};
+    o.params = {{"formulation", "time-flow"}, {"primal-start", "none"}, {"polish", "none"}, {"strong-branching", "0"}};
     const Result r = make_gap_solver("mip")->solve(p, o);
     ASSERT_EQ(r.status, Status::optimal) << r.message;
     const auto st = [&](const char* key) { return r.stats.at(key); };

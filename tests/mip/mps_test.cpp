@@ -14,6 +14,7 @@
 
 #include "exsched/mip/gap_model.hpp"
 #include "exsched/mip/mps.hpp"
+#include "exsched/mip/reference.hpp"
 #include "exsched/mip/write_model.hpp"
 #include "exsched/solvers/registry.hpp"
 #include "random_gap.hpp"
@@ -63,7 +64,7 @@ TEST(Mps, GapModelsReadBackByGlpkAndCbcHaveOurOptimum) {
     // windows (window-split; the unwindowed visits always are): same optimum.
     const bool flow = k % 2 == 1;
     const bool split = k % 3 == 2;
-    const std::string what = write_model_mps(p, path, flow ? "time-flow" : "auto", split ? 0.3 : 0.0);
+    const std::string what = write_model_mps(p, path, flow ? "auto" : "big-m", split ? 0.3 : 0.0);
     EXPECT_NE(what.find(flow ? "gap orienteering model (time-flow" : "gap orienteering model (big-M"),
               std::string::npos)
         << what;
@@ -126,13 +127,14 @@ TEST(Mps, CliWritesTheModelOrFailsInOneLine) {
   std::ifstream e1(err);
   std::string line;
   std::getline(e1, line);
-  EXPECT_NE(line.find("gap orienteering model (big-M) written to"), std::string::npos) << line;
-  // --opt formulation=time-flow writes the time-flow model the backend solves.
-  st = std::system((cli + " --opt formulation=time-flow --write-model '" + mps + "' >/dev/null 2>'" + err + "'").c_str());
+  EXPECT_NE(line.find("gap orienteering model (time-flow) written to"), std::string::npos)
+      << "auto: the time-flow model cbc and glpk solve; " << line;
+  // --opt formulation=big-m writes the big-M model the backends solve with it.
+  st = std::system((cli + " --opt formulation=big-m --write-model '" + mps + "' >/dev/null 2>'" + err + "'").c_str());
   ASSERT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) == 0);
   std::ifstream e3(err);
   std::getline(e3, line);
-  EXPECT_NE(line.find("gap orienteering model (time-flow) written to"), std::string::npos) << line;
+  EXPECT_NE(line.find("gap orienteering model (big-M) written to"), std::string::npos) << line;
   // An office interval has requests: its request model is written.
   const std::string office = (dir / "office.json").string(), office_mps = (dir / "office.mps").string();
   st = std::system(("'" + exsched::testing::cli_path() + "' generate office --seed 1 -o '" + office + "'").c_str());

@@ -10,6 +10,7 @@
 
 #include "exsched/mip/request_model.hpp"
 #include "exsched/mip/request_scheduler.hpp"
+#include "exsched/solvers/pipeline/earliest.hpp"
 #include "exsched/problem/check.hpp"
 
 namespace exsched {

@@ -20,7 +20,7 @@ class OrienteeringBackend : public ::testing::TestWithParam<std::string> {
   SolveOptions quick(std::uint64_t seed = 1) const {
     SolveOptions o;
     o.seed = seed;
-    if (GetParam() == "sails") o.params["max_no_improve"] = "300";
+    if (GetParam() == "sails") o.params["max-no-improve"] = "300";
     return o;
   }
 };
@@ -84,9 +84,9 @@ TEST(Sails, FindsTheOptimumOfThePaperExample) {
 // The paper's ILS: no duration floor, no random choice, no restarts.
 SolveOptions paper_ils() {
   SolveOptions o;
-  o.params = {{"max_no_improve", "150"},       {"random_start", "false"}, {"r_below_tour_size", "false"},
-              {"restart_best", "0"},           {"duration_floor", "false"}, {"random_ties", "false"},
-              {"chain_length", "1"}};
+  o.params = {{"max-no-improve", "150"},       {"random-start", "false"}, {"r-below-tour-size", "false"},
+              {"restart-best", "0"},           {"duration-floor", "false"}, {"random-ties", "false"},
+              {"chain-length", "1"}};
   return o;
 }
 
@@ -98,14 +98,14 @@ TEST(Ils, InsertsAChainWhereOneVisitAtATimeCannotBuildIt) {
   for (std::uint64_t seed : {1u, 2u, 3u, 4u}) {
     SolveOptions single;
     single.seed = seed;
-    single.params["chain_length"] = "1";
+    single.params["chain-length"] = "1";
     const Result a = make_gap_solver("ils")->solve(p, single);
     expect_valid(p, a);
     EXPECT_DOUBLE_EQ(a.objective[0], 11.0) << "seed " << seed;
     for (const char* k : {"2", "3", "4"}) {
       SolveOptions o;
       o.seed = seed;
-      if (std::string(k) != "4") o.params["chain_length"] = k;
+      if (std::string(k) != "4") o.params["chain-length"] = k;
       const Result b = make_gap_solver("ils")->solve(p, o);
       expect_valid(p, b);
       EXPECT_DOUBLE_EQ(b.objective[0], 12.0) << "seed " << seed << " chain_length " << k;
@@ -226,7 +226,7 @@ TEST_P(OrienteeringBackend, StartsFromAValidIncumbentAndIgnoresABadOne) {
   shape.budget = 250;
   const Problem p = testing::random_gap(8, shape);
   SolveOptions strong;
-  strong.params["max_no_improve"] = "2000";
+  strong.params["max-no-improve"] = "2000";
   const Result good = make_gap_solver("sails")->solve(p, strong);
   SolveOptions o = quick();
   o.incumbent = good.schedule;

@@ -44,9 +44,9 @@ TEST(OfficeGaps, ValidAndAtLeastHillClimbingInTotal) {
           SolveOptions o;
           o.seed = seed;
           std::string backend = b;
-          if (b == "sails") o.params["max_no_improve"] = "500";
+          if (b == "sails") o.params["max-no-improve"] = "500";
           if (b == "ils-single") {
-            o.params["chain_length"] = "1";  // one visit at a time, the search before chains
+            o.params["chain-length"] = "1";  // one visit at a time, the search before chains
             backend = "ils";
           }
           const Result r = make_gap_solver(backend)->solve(g, o);
@@ -113,13 +113,13 @@ TEST(OfficeGaps, IlsFindsTheChainThatTheFirstLongHallwayBlocks) {
   const Problem& g = gaps.front();
   ASSERT_EQ(g.visits.size(), 9u);
   SolveOptions no_ties;
-  no_ties.params["random_ties"] = "false";
-  no_ties.params["chain_length"] = "1";
+  no_ties.params["random-ties"] = "false";
+  no_ties.params["chain-length"] = "1";
   const Result a = make_gap_solver("ils")->solve(g, no_ties);
   ASSERT_TRUE(check(g, a.schedule).valid());
   EXPECT_DOUBLE_EQ(a.objective.at(0), 16.0);
   // The chain insertion finds it without random ties too.
-  no_ties.params.erase("chain_length");
+  no_ties.params.erase("chain-length");
   const Result c = make_gap_solver("ils")->solve(g, no_ties);
   ASSERT_TRUE(check(g, c.schedule).valid());
   EXPECT_DOUBLE_EQ(c.objective.at(0), 23.0);
@@ -143,7 +143,7 @@ TEST(OfficeGaps, ChainLengthOneIsTheSearchBeforeChains) {
     double single = 0, chained = 0;
     for (const Problem& g : office_gaps(seed, ExplorationReward::informed)) {
       SolveOptions o;
-      o.params = {{"chain_length", "1"}};  // one visit at a time
+      o.params = {{"chain-length", "1"}};  // one visit at a time
       const Result a = make_gap_solver("ils")->solve(g, o);
       const Result b = make_gap_solver("ils")->solve(g, SolveOptions{});
       ASSERT_TRUE(check(g, a.schedule).valid());

@@ -8,4 +8,5 @@ exsched_add_test(solvers_tests
   ${CMAKE_CURRENT_SOURCE_DIR}/random_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/backends_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/options_test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/contract_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/optw_files_test.cpp)

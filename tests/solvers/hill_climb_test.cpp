@@ -9,7 +9,6 @@
 
 #include "exsched/problem/check.hpp"
 #include "exsched/problem/formats.hpp"
-#include "exsched/solvers/backends.hpp"
 #include "exsched/solvers/log.hpp"
 #include "exsched/solvers/registry.hpp"
 #include "solver_fixtures.hpp"

@@ -22,13 +22,13 @@ std::string error_of(const std::vector<OptionSpec>& specs, const Params& p) {
 }
 
 TEST(Options, TextChoicesAreChecked) {
-  const std::vector<OptionSpec> specs = {OptionSpec::one_of("mode", "fast", "how", {"fast", "exact"}),
-                                         {"note", OptionSpec::Type::text, "", "any text"}};
+  OptionSpec mode{"mode", OptionSpec::Type::text, "fast", "how"};
+  mode.choices = {"fast", "exact"};
+  const std::vector<OptionSpec> specs = {mode, {"note", OptionSpec::Type::text, "", "any text"}};
   EXPECT_EQ(error_of(specs, {{"mode", "exact"}, {"note", "whatever"}}), "");
   EXPECT_EQ(error_of(specs, {{"mode", "slow"}}), "backend 'b': option 'mode': unknown value 'slow' (known: fast, exact)");
   EXPECT_EQ(error_of(specs, {{"mode", ""}}), "backend 'b': option 'mode': unknown value '' (known: fast, exact)");
   EXPECT_EQ(error_of(specs, {{"speed", "1"}}), "backend 'b': unknown option 'speed' (known: mode, note)");
-  EXPECT_EQ(param_text(specs, {}, "mode"), "fast");
 }
 
 TEST(Options, NumericAndBooleanValuesAreChecked) {

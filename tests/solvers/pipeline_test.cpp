@@ -7,7 +7,6 @@
 
 #include "exsched/problem/check.hpp"
 #include "exsched/problem/generators.hpp"
-#include "exsched/solvers/backends.hpp"
 #include "exsched/solvers/pipeline/gaps.hpp"
 #include "exsched/solvers/registry.hpp"
 #include "solver_fixtures.hpp"

@@ -4,6 +4,7 @@
 
 #include "exsched/mip/branch_and_bound.hpp"
 #include "exsched/mip/request_model.hpp"
+#include "exsched/solvers/pipeline/earliest.hpp"
 
 namespace exsched {
 
@@ -78,6 +79,17 @@ EarliestResult schedule_earliest_mip(const Problem& p, std::span<const TimedVisi
     }
   }
   return res;
+}
+
+std::vector<RequestScheduler> mip_request_schedulers() {
+  auto entry = [](const char* name, const char* description, MipEngine e) {
+    return RequestScheduler{name, description,
+                            [e](const Problem& p, std::span<const TimedVisit> v, const EarliestOptions& o) {
+                              return schedule_earliest_mip(p, v, o, e);
+                            }};
+  };
+  return {entry("mip", "the request MIP by our branch-and-bound", MipEngine::ours),
+          entry("cbc", "the same MIP by CBC", MipEngine::cbc), entry("glpk", "the same MIP by GLPK", MipEngine::glpk)};
 }
 
 }  // namespace exsched

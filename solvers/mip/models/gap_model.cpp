@@ -182,6 +182,8 @@ GapModel::GapModel(const Problem& caller, GapFormulation f, bool names, double w
     windows = windows || v.window_open > r.t_begin + p.t(r.start, v.from) + kTimeEps ||
               v.window_close < r.t_end - v.duration - p.t(v.to, r.end) - kTimeEps;
   }
+  if (f == GapFormulation::budget_or_time_flow)
+    f = budget_is_exact(windows) ? GapFormulation::budget : GapFormulation::time_flow;
   if (f == GapFormulation::budget && !budget_is_exact(windows)) f = GapFormulation::big_m;
   formulation_ = f;
   for (int i = 0; i < k; ++i) {

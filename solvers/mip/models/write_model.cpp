@@ -13,9 +13,9 @@ namespace exsched {
 std::string write_model_mps(const Problem& p, const std::string& path, const std::string& formulation,
                             double window_split) {
   std::string text, what;
-  mip::GapFormulation f = mip::GapFormulation::big_m;
-  if (formulation == "time-flow") f = mip::GapFormulation::time_flow;
-  else if (formulation != "auto" && formulation != "big-m" && formulation != "budget")
+  mip::GapFormulation f = mip::GapFormulation::time_flow;
+  if (formulation == "big-m" || formulation == "budget") f = mip::GapFormulation::big_m;
+  else if (formulation != "auto" && formulation != "time-flow")
     throw InputError("--write-model " + path + ": unknown formulation '" + formulation +
                      "' (auto, big-m, time-flow or budget)");
   if (!p.has_required()) {

@@ -12,25 +12,6 @@
 
 namespace exsched::mip {
 
-const char* to_string(MipStatus s) {
-  switch (s) {
-    case MipStatus::optimal: return "optimal";
-    case MipStatus::infeasible: return "infeasible";
-    case MipStatus::unbounded: return "unbounded";
-    case MipStatus::time_limit: return "time_limit";
-    case MipStatus::node_limit: return "node_limit";
-    case MipStatus::error: return "error";
-  }
-  return "?";
-}
-
-double max_integrality_violation(const MipModel& model, const std::vector<double>& x) {
-  double v = 0.0;
-  for (std::size_t j = 0; j < model.integer.size(); ++j)
-    if (model.integer[j]) v = std::max(v, std::abs(x[j] - std::round(x[j])));
-  return v;
-}
-
 namespace {
 
 struct ProbDeleter {
@@ -79,6 +60,8 @@ struct Callback {
   double bound = -kInf;
   bool bound_known = false;
   std::int64_t nodes = 0;
+  std::int64_t node_limit = -1;  // ReferenceOptions::node_limit
+  bool node_limit_hit = false;
   int n = 0;
 };
 
@@ -87,6 +70,13 @@ void callback(glp_tree* tree, void* info) {
   int active = 0, current = 0, total = 0;
   glp_ios_tree_size(tree, &active, &current, &total);
   cb->nodes = total;
+  // GLPK has no node limit of its own: stop when the tree has created more
+  // subproblems than allowed (checked at every callback, so it stops within
+  // one node of the limit, the same place on every run).
+  if (cb->node_limit >= 0 && total > cb->node_limit && !cb->node_limit_hit) {
+    cb->node_limit_hit = true;
+    glp_ios_terminate(tree);
+  }
   const int best = glp_ios_best_node(tree);
   if (best != 0) {
     cb->bound = glp_ios_node_bound(tree, best);
@@ -137,6 +127,7 @@ MipResult glpk_solve_mip(const MipModel& model, const ReferenceOptions& options)
     if (model.integer[static_cast<std::size_t>(j)]) glp_set_col_kind(p.get(), j + 1, GLP_IV);
   Callback cb;
   cb.n = model.lp.num_cols();
+  cb.node_limit = options.node_limit;
   if (options.incumbent) cb.start = &*options.incumbent;
   // The MIP presolver would hand the callback a transformed problem, where
   // our start is meaningless: solve the relaxation first and keep it off.
@@ -191,6 +182,9 @@ MipResult glpk_solve_mip(const MipModel& model, const ReferenceOptions& options)
     r.status = MipStatus::infeasible;
   } else if (ret == GLP_ENODFS) {
     r.status = MipStatus::unbounded;
+  } else if (ret == GLP_ESTOP && cb.node_limit_hit) {
+    r.status = MipStatus::node_limit;
+    r.bound = cb.bound_known ? std::max(cb.bound, root_bound) : root_bound;
   } else if (ret == GLP_ETMLIM || ret == GLP_ESTOP) {
     r.status = MipStatus::time_limit;
     r.bound = cb.bound_known ? std::max(cb.bound, root_bound) : root_bound;

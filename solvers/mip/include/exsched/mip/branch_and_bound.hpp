@@ -26,7 +26,6 @@
 
 #include "exsched/mip/lp_solver.hpp"
 #include "exsched/mip/mip_model.hpp"
-#include "exsched/mip/reference.hpp"
 
 namespace exsched::mip {
 

@@ -51,6 +51,7 @@ enum class GapFormulation {
               // obey the triangle inequality (otherwise the model falls back to big_m),
               // and only together with the subtour separator (it enforces
               // connectivity lazily): for our branch-and-bound, not for CBC or GLPK.
+  budget_or_time_flow,  // budget where it is exact, else time_flow (the `mip` backend's auto)
 };
 
 class GapModel {

@@ -12,28 +12,6 @@
 
 namespace exsched::mip {
 
-/// How a MIP solve ended (ours and the references share it).
-enum class MipStatus {
-  optimal,     // proven optimal (within the relative gap)
-  infeasible,  // proven infeasible
-  unbounded,   // the relaxation is unbounded
-  time_limit,  // stopped by the time limit; x is the incumbent when has_solution
-  node_limit,  // stopped by the node limit; x is the incumbent when has_solution
-  error,       // the solver failed; message says why
-};
-const char* to_string(MipStatus s);
-
-struct MipResult {
-  MipStatus status = MipStatus::error;
-  bool has_solution = false;
-  std::vector<double> x;           // the incumbent
-  double objective = 0.0;          // of the incumbent, in the model's (minimisation) form
-  double bound = -kInf;            // proven lower bound, minimisation form
-  std::int64_t nodes = 0;
-  std::int64_t lp_iterations = 0;
-  std::string message;
-};
-
 struct ReferenceOptions {
   double time_limit_s = kInf;
   double relative_gap = 1e-9;

@@ -1,11 +1,14 @@
 #pragma once
-// The request-scheduling MIP behind the pipeline's interface: a drop-in for
-// schedule_earliest() (solvers/pipeline), used for `--request-solver mip`
-// and by the `random` baseline to place its tasks with the requests.
+// The request-scheduling MIP behind the RequestScheduler interface: a drop-in
+// for schedule_earliest() (solvers/pipeline), used for `--opt
+// request-solver=mip` and by the `random` baseline to place its tasks with
+// the requests.
 #include <span>
 
+#include <vector>
+
 #include "exsched/mip/reference.hpp"
-#include "exsched/solvers/pipeline/earliest.hpp"
+#include "exsched/solvers/request_scheduling.hpp"
 
 namespace exsched {
 
@@ -26,6 +29,10 @@ enum class MipEngine {
 EarliestResult schedule_earliest_mip(const Problem& p, std::span<const TimedVisit> visits,
                                      const EarliestOptions& options = {},
                                      MipEngine engine = MipEngine::ours);
+
+/// The request MIP as RequestScheduler entries (request-solver values mip,
+/// cbc and glpk), for the registry to hand the pipeline and `random`.
+std::vector<RequestScheduler> mip_request_schedulers();
 
 /// Solves any MipModel with the chosen engine (no cuts, no heuristic).
 mip::MipResult solve_with_engine(const mip::MipModel& model, MipEngine engine,

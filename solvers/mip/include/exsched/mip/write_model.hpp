@@ -14,9 +14,10 @@ namespace exsched {
 /// description ("gap orienteering model: 412 columns, 230 rows"). Throws
 /// InputError naming the path when the problem has no such model or the file
 /// cannot be written. `formulation` is the gap model's start-time
-/// formulation as the backends' option names it: time-flow, or big-m (also
-/// for auto and budget: the budget formulation needs our subtour separation
-/// and has no MPS form); anything else is an InputError. `window_split` is
+/// formulation as the backends' option names it: time-flow (also for auto,
+/// as cbc and glpk build it), or big-m (also for budget: the budget
+/// formulation needs our subtour separation and has no MPS form); anything
+/// else is an InputError. `window_split` is
 /// the backends' option of that name (0: off).
 std::string write_model_mps(const Problem& p, const std::string& path, const std::string& formulation = "auto",
                             double window_split = 0.0);

@@ -26,8 +26,7 @@ bool load_incumbent(Solution& s, const Schedule& schedule);
 /// i.e. each robot can reach its end site in time — else the infeasible
 /// Result to return; then the caller's SolveOptions::incumbent is loaded into
 /// it when it is a valid start (a warning names `backend` when it is not).
-std::optional<Result> prepare_start(Solution& current, const SolveOptions& opt, const std::string& backend,
-                                    const Deadline& clock);
+std::optional<Result> prepare_start(Solution& current, const SolveOptions& opt, const std::string& backend);
 
 /// An upper bound on the reward: every usable visit at its best reward, but
 /// only the best visit of each mutex group. A search that reaches it has
@@ -63,9 +62,9 @@ std::optional<Status> stop_reason(const Incumbent& inc, double bound, const Dead
 
 /// A Result for `inc.best()`: schedule (timing.hpp), objective vector aligned
 /// with Problem::objectives, trajectory, the counters in `stats` plus
-/// time_to_best_s, visits and candidates, and the wall time. With status
+/// time_to_best_s, visits and candidates (Solver::solve adds the wall time). With status
 /// optimal, `bound` is the reward bound the incumbent reached.
 Result make_result(const std::string& backend, const Problem& p, const Incumbent& inc, Status status,
-                   std::map<std::string, double> stats, const Deadline& clock, std::string message);
+                   std::map<std::string, double> stats, std::string message);
 
 }  // namespace exsched::orienteering

@@ -3,7 +3,7 @@
 // windows (Eqs. 1-2), draw 4 to 7 exploration tasks at random, and schedule
 // them together with the requests as early as possible (minimum sum of all
 // start times). When no such schedule exists, the requests alone. The factory
-// is make_random_exploration() in exsched/solvers/backends.hpp.
+// is make_random_exploration(), named in the registry.
 #include <cstdint>
 #include <random>
 #include <vector>

@@ -4,41 +4,13 @@
 // (the paper's soft constraint 2), from the robot's start at t_begin and able
 // to reach its end site by t_end. Used for the requests by the pipeline and,
 // with 4 to 7 exploration tasks added, by the `random` baseline (Section 6.2).
-#include <cstdint>
 #include <span>
-#include <string>
-#include <vector>
 
 #include "exsched/problem/problem.hpp"
 #include "exsched/problem/schedule.hpp"
-#include "exsched/solvers/solver.hpp"
+#include "exsched/solvers/request_scheduling.hpp"
 
 namespace exsched {
-
-/// One visit to schedule, with the start window to use (e.g. a restricted one).
-struct TimedVisit {
-  VisitId visit{};
-  Time open = 0.0;
-  Time close = 0.0;
-};
-
-struct EarliestOptions {
-  std::int64_t node_limit = -1;        // search nodes; -1: none
-  const Deadline* deadline = nullptr;  // checked every 256 nodes; nullptr: none
-  bool first_feasible = false;         // stop at the first complete schedule (a feasibility test)
-};
-
-struct EarliestResult {
-  /// optimal: the minimum sum of start times; feasible: first_feasible found one;
-  /// infeasible: proven that no order fits; node_limit / time_limit: stopped,
-  /// `route` is the best found (possibly empty); error: bad input (message).
-  Status status = Status::error;
-  std::vector<ScheduledVisit> route;  // in visiting order
-  double start_sum = 0.0;
-  std::int64_t nodes = 0;   // search nodes expanded
-  std::int64_t orders = 0;  // complete orders reached
-  std::string message;
-};
 
 /// Exact depth-first branch-and-bound over visiting orders. For a fixed order
 /// the earliest-start propagation (start = max(open, free + travel)) is optimal,

@@ -1,5 +1,5 @@
 // Objective values of a schedule, as a backend reports them.
-#include "exsched/solvers/pipeline/objective.hpp"
+#include "exsched/solvers/objective.hpp"
 
 namespace exsched {
 
