@@ -39,6 +39,11 @@ target_link_libraries(exsched_mip_reference PUBLIC exsched_lp
 add_library(exsched_mip STATIC
   ${CMAKE_CURRENT_SOURCE_DIR}/bnb/branching.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/bnb/branch_and_bound.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/bnb/tree_search.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/bnb/strong_branching.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/bnb/cut_loop.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/bnb/reduced_cost_fixing.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/bnb/implied_rows.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/bnb/gomory.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/bnb/mir.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/models/gap_model.cpp
