@@ -47,7 +47,10 @@ add_library(exsched_mip STATIC
   ${CMAKE_CURRENT_SOURCE_DIR}/bnb/gomory.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/bnb/mir.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/models/gap_model.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/models/gap_cuts.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/models/gap_subtour_cuts.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/models/gap_clique_cuts.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/models/gap_path_cuts.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/models/gap_rounding.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/models/gap_rewards.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/models/request_model.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/models/mps.cpp
