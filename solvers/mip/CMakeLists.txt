@@ -47,6 +47,12 @@ add_library(exsched_mip STATIC
   ${CMAKE_CURRENT_SOURCE_DIR}/bnb/gomory.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/bnb/mir.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/models/gap_model.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/models/gap_windows.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/models/gap_window_split.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/models/gap_big_m.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/models/gap_time_flow.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/models/gap_budget.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/models/gap_encode.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/models/gap_subtour_cuts.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/models/gap_clique_cuts.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/models/gap_path_cuts.cpp

@@ -158,6 +158,12 @@ class GapModel {
  private:
   // "prefix_a_b" (kStart: s, kEnd: e; b left out when -1000), or empty without names.
   std::string name(const char* prefix, int a, int b = -1000) const;
+  // The visits that fit the interval, with their effective windows
+  // (gap_windows.cpp): fills nodes_ and node_of_visit_, sets infeasible_.
+  void compute_windows();
+  // big_m's time rows (gap_big_m.cpp): along the arcs, and the arrival
+  // bounds when `windows` (some window binds). Nothing for the others.
+  void add_big_m_rows(bool windows);
   void add_time_flow_rows();
   // Latest start of the visit an arc leaves (time_flow: w_ij <= this x_ij).
   double time_flow_latest(const Arc& a) const;

@@ -1,0 +1,9 @@
+#pragma once
+// What the files of the gap model (gap_model.cpp and the gap_*.cpp that
+// build, split, encode and decode it) share: the time tolerance.
+namespace exsched::mip::detail {
+
+// Times are sums of rounded doubles; comparisons allow this much.
+inline constexpr double kTimeEps = 1e-9;
+
+}  // namespace exsched::mip::detail
