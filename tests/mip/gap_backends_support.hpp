@@ -127,7 +127,8 @@ inline int expect_mip_reaches(const Problem& p, double oracle, const Params& par
   return acted;
 }
 
-// The k-th gap shape of the 40-gap sets below: `visits` visits, windows on three in
+// The k-th gap shape of the 40-gap sets (generic_cuts_keep_the_optimum below,
+// IterationSplitAddsUp): `visits` visits, windows on three in
 // four, mutexes on one in three, no traversals, budgets 90 to 125.
 inline GapShape mixed_shape(int k, int visits) {
   GapShape g;

@@ -114,8 +114,9 @@ TEST(GapBackends, GapTooShortToReachTheEndIsInfeasible) {
     // Start and end far apart, interval shorter than the trip.
     p.robots[0].t_end = p.robots[0].t_begin + 0.5 * p.t(p.robots[0].start, p.robots[0].end);
     if (p.t(p.robots[0].start, p.robots[0].end) <= 0.0) continue;
-    // A shortcut traversal can still make it (see the test above): then the
-    // backends must find the oracle's optimum instead.
+    // A shortcut traversal can still make it (see the test
+    // OptimumEqualsBruteForceWithShortcutTraversals): then the backends must
+    // find the oracle's optimum instead.
     const double oracle = brute_force_optimum(p);
     for (const char* b : kExact) {
       const Result r = run(b, p);

@@ -27,7 +27,7 @@ void GapModel::split_windows(const Problem& p, double share) {
   for (std::size_t i = 0; i < p.visits.size(); ++i) {
     const Visit& v = p.visits[i];
     // Clipped to the interval only: bounds from travel could cut off a
-    // shortcut's starts (see the label setting below).
+    // shortcut's starts (see the label setting in gap_windows.cpp).
     const double lo = std::max(v.window_open, r.t_begin), hi = std::min(v.window_close, r.t_end);
     const double pieces = v.reward.is_constant() && !v.required && hi > lo ? std::ceil((hi - lo) / width_max - 1e-9) : 1.0;
     const int n = static_cast<int>(std::min(pieces, static_cast<double>(kMaxCopies)));
