@@ -40,10 +40,24 @@ target_link_libraries(exsched_mip_reference PUBLIC exsched_lp
 add_library(exsched_mip STATIC
   ${CMAKE_CURRENT_SOURCE_DIR}/bnb/branching.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/bnb/branch_and_bound.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/bnb/tree_search.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/bnb/strong_branching.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/bnb/cut_loop.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/bnb/reduced_cost_fixing.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/bnb/implied_rows.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/bnb/gomory.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/bnb/mir.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/models/gap_model.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/models/gap_cuts.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/models/gap_windows.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/models/gap_window_split.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/models/gap_big_m.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/models/gap_time_flow.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/models/gap_budget.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/models/gap_encode.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/models/gap_subtour_cuts.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/models/gap_clique_cuts.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/models/gap_path_cuts.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/models/gap_rounding.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/models/gap_rewards.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/models/request_model.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/models/mps.cpp
