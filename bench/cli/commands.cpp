@@ -65,9 +65,17 @@ const char* type_name(OptionSpec::Type t) {
 
 void add_backends(CLI::App& app) {
   auto* cmd = app.add_subcommand("backends", "list the registered backends, one per line");
-  static bool with_options = false;
+  static bool with_options = false, markdown = false;
   cmd->add_flag("--options", with_options, "also list each backend's options (name, type, default, description)");
+  cmd->add_flag("--markdown", markdown, "print the backends as the Markdown table of README.md");
   cmd->callback([] {
+    if (markdown) {
+      std::cout << "| backend | kind | what |\n|---|---|---|\n";
+      for (const auto& b : backends())
+        std::cout << "| `" << b.name << "` | " << (b.kind == BackendKind::gap ? "gap" : "whole")
+                  << (b.exact ? ", exact" : "") << " | " << b.description << " |\n";
+      return;
+    }
     for (const auto& b : backends()) {
       std::cout << b.name << "\t" << (b.kind == BackendKind::gap ? "gap" : "whole") << "\t"
                 << (b.exact ? "exact" : "heuristic") << "\t" << b.description << '\n';

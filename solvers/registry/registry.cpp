@@ -22,13 +22,13 @@ const std::vector<BackendInfo>& backends() {
   // One line per backend: name, description, kind, exact, primal start, factory.
   // Gap backends are wrapped in the pipeline by make_solver.
   static const std::vector<BackendInfo> list = {
-      {"hill-climb", "Algorithm 1: greedy task-graph hill-climbing in every gap (Section 5.2)", gap, heuristic, primal_start, EXSCHED_FACTORY(make_hill_climb)},
+      {"hill-climb", "Algorithm 1: greedy task-graph hill-climbing in every gap (Section 5.2; options reward-at-start, trace)", gap, heuristic, primal_start, EXSCHED_FACTORY(make_hill_climb)},
       {"none", "no exploration: the requests only, as early as possible (Section 6.2)", whole, heuristic, no_start, [](const Collaborators& c) { return make_pipeline("none", nullptr, c); }},
-      {"random", "random exploration: 4 to 7 random tasks scheduled with the requests (Section 6.2)", whole, heuristic, no_start, EXSCHED_FACTORY(make_random_exploration)},
-      {"ils", "iterated local search for the OPTW (Vansteenwegen et al. 2009)", gap, heuristic, primal_start, EXSCHED_FACTORY(make_ils)},
-      {"sails", "simulated-annealing ILS with swap, 2-opt, relocate, replace (after Gunawan et al. 2017)", gap, heuristic, primal_start, EXSCHED_FACTORY(make_sails)},
-      {"mip", "our branch-and-bound (dual simplex; subtour, clique, path and c-MIR cuts) on the gap orienteering MIP", gap, exact, no_start, EXSCHED_FACTORY(make_mip)},
-      {"cbc", "CBC (one thread) on the same gap orienteering MIP", gap, exact, no_start, EXSCHED_FACTORY(make_cbc)},
+      {"random", "random exploration: 4 to 7 random tasks scheduled with the requests, else the requests only (Section 6.2)", whole, heuristic, no_start, EXSCHED_FACTORY(make_random_exploration)},
+      {"ils", "iterated local search for the OPTW (Vansteenwegen et al. 2009) with chain insertion (docs/orienteering.md)", gap, heuristic, primal_start, EXSCHED_FACTORY(make_ils)},
+      {"sails", "simulated-annealing ILS with swap, 2-opt, relocate, replace (after Gunawan et al. 2017; docs/orienteering.md)", gap, heuristic, primal_start, EXSCHED_FACTORY(make_sails)},
+      {"mip", "our branch-and-bound on LP relaxations (own dual simplex on Eigen / SuiteSparse KLU; subtour, clique, path and c-MIR cuts; reliability branching) on the gap orienteering MIP (docs/mip.md)", gap, exact, no_start, EXSCHED_FACTORY(make_mip)},
+      {"cbc", "CBC 2.10 (one thread) on the same gap orienteering MIP", gap, exact, no_start, EXSCHED_FACTORY(make_cbc)},
       {"glpk", "GLPK glp_intopt on the same gap orienteering MIP", gap, exact, no_start, EXSCHED_FACTORY(make_glpk)},
       {"nearest", "example backend (docs/adding-a-backend.md): nearest feasible visit next", gap, heuristic, no_start, EXSCHED_FACTORY(make_nearest)},
   };

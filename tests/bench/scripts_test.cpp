@@ -87,5 +87,17 @@ TEST(BenchScripts, PlotsFromTheJsonLines) {
     EXPECT_GT(fs::file_size(tmp / "plots" / png), 1000u) << png;
 }
 
+// README.md's backends table is the output of `exsched backends --markdown`
+// (so a new registry line cannot leave the README behind, and the table is
+// one block that renders: no blank line inside it).
+TEST(ReadmeTable, EqualsTheRegistry) {
+  Scratch tmp;
+  const Ran r = cli({"backends", "--markdown"}, tmp.path());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string readme = read_text(exsched::testing::source_path("README.md"));
+  EXPECT_NE(readme.find(r.out), std::string::npos) << "README.md's table differs from:\n" << r.out;
+  EXPECT_EQ(r.out.find("\n\n"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace exsched::bench_test
