@@ -9,7 +9,7 @@
 #include "exsched/problem/check.hpp"
 #include "exsched/problem/formats.hpp"
 #include "exsched/problem/generators.hpp"
-#include "exsched/mip/write_model.hpp"
+#include "exsched/mip/backend_model.hpp"
 #include "exsched/solvers/registry.hpp"
 
 namespace exsched::cli {
@@ -157,12 +157,8 @@ void add_solve(CLI::App& app) {
     so.params = parse_opts(opts);
     validate_params(backend, solver->options(), so.params);
     if (!model_out.empty()) {
-      // The start-time formulation and window split the backend was given
-      // (--opt formulation=..., window-split=...; validated above).
-      const auto f = so.params.find("formulation");
-      const auto w = so.params.find("window-split");
-      const std::string written = write_model_mps(p, model_out, f == so.params.end() ? "auto" : f->second,
-                                                  w == so.params.end() ? 0.0 : std::stod(w->second));  // throws InputError
+      // The model the backend would build from its --opt values (validated above).
+      const std::string written = write_gap_backend_model(p, model_out, backend, so.params);  // throws InputError
       std::cerr << "exsched: " << written << '\n';
     }
     CheckedResult cr;

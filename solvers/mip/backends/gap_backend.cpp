@@ -7,9 +7,11 @@
 #include <memory>
 #include <utility>
 
+#include "exsched/mip/backend_model.hpp"
 #include "exsched/mip/branch_and_bound.hpp"
 #include "exsched/mip/gap_model.hpp"
 #include "exsched/mip/reference.hpp"
+#include "exsched/mip/write_model.hpp"
 #include "exsched/solvers/collaborators.hpp"
 #include "exsched/solvers/log.hpp"
 
@@ -407,6 +409,22 @@ Result MipGapSolver::do_solve(const Problem& p, const SolveOptions& opt, const M
 }
 
 }  // namespace
+
+std::string write_gap_backend_model(const Problem& p, const std::string& path, const std::string& backend,
+                                    const Params& params) {
+  // The engine whose model is written: the named exact backend, else cbc's
+  // (the model every reference solver gets). Only the keys of its table are
+  // read; the caller has validated the rest against the backend it runs.
+  const Engine e = backend == "mip" ? Engine::ours : backend == "glpk" ? Engine::glpk : Engine::cbc;
+  const OptionTable<MipOptions> t = make_table(e, Collaborators{});
+  Params own;
+  for (const auto& [k, v] : params)
+    for (const OptionSpec& s : t.specs())
+      if (s.name == k && k != "primal-start" && k != "polish") own[k] = v;
+  const MipOptions o = t.parse(backend, own);
+  const char* f = o.formulation == Formulation::big_m || o.formulation == Formulation::budget ? "big-m" : "time-flow";
+  return write_model_mps(p, path, f, o.window_split);
+}
 
 std::unique_ptr<Solver> make_mip(const Collaborators& c) { return std::make_unique<MipGapSolver>(Engine::ours, c); }
 std::unique_ptr<Solver> make_cbc(const Collaborators& c) { return std::make_unique<MipGapSolver>(Engine::cbc, c); }

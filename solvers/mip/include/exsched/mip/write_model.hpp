@@ -22,4 +22,5 @@ namespace exsched {
 std::string write_model_mps(const Problem& p, const std::string& path, const std::string& formulation = "auto",
                             double window_split = 0.0);
 
+
 }  // namespace exsched
