@@ -44,7 +44,8 @@ std::vector<std::pair<std::string, std::string>> g_common;
 
 std::string primal_start_text() {
   if (!g_primal_start.empty()) return g_primal_start;
-  for (const OptionSpec& o : make_gap_solver("mip")->options())
+  const auto mip = make_gap_solver("mip");
+  for (const OptionSpec& o : mip->options())
     if (o.name == "primal-start") return o.default_value + " (the default)";
   return "?";
 }

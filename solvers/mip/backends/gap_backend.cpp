@@ -137,12 +137,13 @@ OptionTable<MipOptions> make_table(Engine engine, const Collaborators& c) {
               {"budget", Formulation::budget}},
              "start-time model: big-m (t_i, big-M per arc), time-flow (start carried on arcs), budget (no start "
              "times; exact only without binding windows, else big-m is built) or auto (budget where exact, else "
-             "time-flow)");
+             "time-flow with constant rewards and big-m with time-dependent ones; docs/defaults.md)");
   else
     t.choice("formulation", &O::formulation,
              {{"auto", Formulation::automatic}, {"big-m", Formulation::big_m}, {"time-flow", Formulation::time_flow}},
-             "start-time model: big-m (t_i, big-M per arc), time-flow (start carried on arcs) or auto (time-flow); "
-             "budget needs our subtour separation (mip only)");
+             "start-time model: big-m (t_i, big-M per arc), time-flow (start carried on arcs) or auto (time-flow "
+             "with constant rewards, big-m with time-dependent ones; docs/defaults.md); budget needs our subtour "
+             "separation (mip only)");
   t.number("window-split", &O::window_split, 0, 1,
            "split each visit whose window (clipped to the interval) is wider than this share of the interval into "
            "copies (at most 20) with equal sub-windows, at most one of them visited: the same optimum, with "
@@ -225,6 +226,20 @@ OptionTable<MipOptions> make_table(Engine engine, const Collaborators& c) {
   return t;
 }
 
+// formulation=auto, from measurements (docs/defaults.md): `mip` takes the
+// budget model where it is exact; otherwise, with constant rewards (the OPTW
+// files), time-flow: at 60 s it proves 8 of the 39 files with mip and CBC
+// alike, big-M 2 and 3; with time-dependent rewards (the office gaps),
+// big-M: of 95 office gaps at 2 s, CBC proves 76 on big-M and 70 on
+// time-flow, GLPK 75 and 70, and mip's fallback is faster on big-M (median
+// 0.472 against 0.575 ms, the same 82 proven).
+mip::GapFormulation auto_formulation(const Problem& p, bool ours) {
+  bool constant = true;
+  for (const Visit& v : p.visits) constant = constant && v.reward.is_constant();
+  if (ours) return constant ? mip::GapFormulation::budget_or_time_flow : mip::GapFormulation::budget;
+  return constant ? mip::GapFormulation::time_flow : mip::GapFormulation::big_m;
+}
+
 class MipGapSolver final : public Backend<MipOptions> {
  public:
   MipGapSolver(Engine e, const Collaborators& c) : engine_(e), collaborators_(c), table_(make_table(e, c)) {}
@@ -251,17 +266,12 @@ Result MipGapSolver::do_solve(const Problem& p, const SolveOptions& opt, const M
   Result res;
   mip::BnbOptions bnb = o.bnb;
   bnb.lp.devex_pricing = o.pricing == Pricing::devex;
-  // auto: budget where it is exact (mip only: it needs our subtour
-  // separation), else time-flow (GapModel falls back to big-m where budget
-  // is not exact; docs/mip.md has the measurements behind the choice).
-  mip::GapFormulation formulation = mip::GapFormulation::time_flow;
+  mip::GapFormulation formulation = auto_formulation(p, engine_ == Engine::ours);
   switch (o.formulation) {
     case Formulation::big_m: formulation = mip::GapFormulation::big_m; break;
     case Formulation::time_flow: formulation = mip::GapFormulation::time_flow; break;
     case Formulation::budget: formulation = mip::GapFormulation::budget; break;
-    case Formulation::automatic:
-      formulation = engine_ == Engine::ours ? mip::GapFormulation::budget_or_time_flow : mip::GapFormulation::time_flow;
-      break;
+    case Formulation::automatic: break;
   }
   // Two defaults follow the formulation: on the small office gaps path cuts
   // and strong branching cost more than they save (docs/mip.md has the
@@ -422,7 +432,10 @@ std::string write_gap_backend_model(const Problem& p, const std::string& path, c
     for (const OptionSpec& s : t.specs())
       if (s.name == k && k != "primal-start" && k != "polish") own[k] = v;
   const MipOptions o = t.parse(backend, own);
-  const char* f = o.formulation == Formulation::big_m || o.formulation == Formulation::budget ? "big-m" : "time-flow";
+  const bool big_m = o.formulation == Formulation::big_m || o.formulation == Formulation::budget ||
+                     (o.formulation == Formulation::automatic &&
+                      auto_formulation(p, false) == mip::GapFormulation::big_m);
+  const char* f = big_m ? "big-m" : "time-flow";
   return write_model_mps(p, path, f, o.window_split);
 }
 
