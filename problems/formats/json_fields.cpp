@@ -212,6 +212,10 @@ Json parse_json_text(const std::string& text, const std::string& source) {
     j = Json::parse(text, cb);
   } catch (const Json::parse_error& e) {
     fail(source, "", position(text, e.byte) + ": " + one_line(syntax_message(e.what())));
+  } catch (const Json::out_of_range&) {
+    // A number beyond the range of a double (e.g. 1e3085): the parser names
+    // no position, so the message says what it was.
+    fail(source, "", "a number is out of range (beyond about 1.8e308)");
   }
   if (!duplicate.empty()) fail(source, duplicate, "duplicate key");
   return j;

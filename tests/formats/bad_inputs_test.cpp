@@ -34,6 +34,7 @@ const BadInput kBadInputs[] = {
   {"json_missing_field.json", "robots[0].start: missing required field"},
   {"json_wrong_type.json", "visits[1].duration: expected a number, got string"},
   {"json_null_number.json", "robots[0].interval[1]: expected a number, got null"},
+  {"json_number_overflow.json", "a number is out of range (beyond about 1.8e308)"},
   {"json_duplicate_key.json", "visits[0].reward: duplicate key"},
   {"json_unknown_site.json", "visits[0].to: unknown site \"L9\""},
   {"json_duplicate_site.json", "sites[1].name: duplicate site name \"L1\""},
