@@ -10,6 +10,7 @@
 #include "exsched/problem/formats.hpp"
 #include "exsched/problem/generators.hpp"
 #include "exsched/mip/backend_model.hpp"
+#include "exsched/runner/checks.hpp"
 #include "exsched/solvers/registry.hpp"
 
 namespace exsched::cli {
@@ -132,12 +133,12 @@ void add_solve(CLI::App& app) {
   cmd->add_option("INSTANCE", path, "instance file (json, optw or tsptw)")->required();
   cmd->add_option("--backend,-b", backend, "backend name (see `exsched backends`)")->capture_default_str();
   cmd->add_option("--time-limit", time_limit, "wall-clock limit in seconds for the whole solve")
-      ->capture_default_str()->check(CLI::PositiveNumber);
+      ->capture_default_str()->check(cli_checks::positive());
   cmd->add_option("--seed", seed, "seed of every random choice")->capture_default_str();
   cmd->add_option("--node-limit", nodes, "exact backends: branch-and-bound node limit (-1: none)")
       ->capture_default_str();
   cmd->add_option("--gap", gap, "exact backends: relative gap at which to stop")
-      ->capture_default_str()->check(CLI::NonNegativeNumber);
+      ->capture_default_str()->check(cli_checks::non_negative());
   cmd->add_option("--format", fmt, "auto|json|optw|tsptw")->capture_default_str();
   cmd->add_option("--opt", opts, "backend option KEY=VALUE (repeatable; see `exsched backends --options`)");
   cmd->add_option("--log-level", level, "quiet|warning|info|debug")->capture_default_str();
@@ -220,9 +221,9 @@ void add_generate(CLI::App& app) {
   auto* office = cmd->add_subcommand("office", "the paper's Section 6 office world, one interval");
   office->add_option("--seed", op.seed, "seed")->capture_default_str();
   office->add_option("--requests", op.requests, "user requests")->capture_default_str()->check(CLI::Range(0, 64));
-  office->add_option("--interval", op.interval, "minutes of operation")->capture_default_str()->check(CLI::PositiveNumber);
-  office->add_option("--min-window", op.min_window, "shortest request window, minutes")->capture_default_str()->check(CLI::PositiveNumber);
-  office->add_option("--max-window", op.max_window, "longest request window, minutes")->capture_default_str()->check(CLI::PositiveNumber);
+  office->add_option("--interval", op.interval, "minutes of operation")->capture_default_str()->check(cli_checks::positive());
+  office->add_option("--min-window", op.min_window, "shortest request window, minutes")->capture_default_str()->check(cli_checks::positive());
+  office->add_option("--max-window", op.max_window, "longest request window, minutes")->capture_default_str()->check(cli_checks::positive());
   office->add_option("--reward", reward, "exploration reward: informed (Eq. 5) or uniform (1.0)")->capture_default_str();
   office->add_option("-o,--output", out, "output file (default: stdout)");
   office->callback([] {
@@ -236,9 +237,9 @@ void add_generate(CLI::App& app) {
   auto* optw = cmd->add_subcommand("optw-random", "a seeded random OPTW instance for scaling studies");
   optw->add_option("--seed", rp.seed, "seed")->capture_default_str();
   optw->add_option("--visits", rp.visits, "number of visits")->capture_default_str()->check(CLI::Range(1, 1000000));
-  optw->add_option("--window-width", rp.window_width, "time-window width")->capture_default_str()->check(CLI::PositiveNumber);
-  optw->add_option("--budget", rp.budget, "time budget Tmax")->capture_default_str()->check(CLI::PositiveNumber);
-  optw->add_option("--service", rp.service, "service time per visit")->capture_default_str()->check(CLI::NonNegativeNumber);
+  optw->add_option("--window-width", rp.window_width, "time-window width")->capture_default_str()->check(cli_checks::positive());
+  optw->add_option("--budget", rp.budget, "time budget Tmax")->capture_default_str()->check(cli_checks::positive());
+  optw->add_option("--service", rp.service, "service time per visit")->capture_default_str()->check(cli_checks::non_negative());
   optw->add_option("--max-reward", rp.max_reward, "rewards drawn in 1..max")->capture_default_str()->check(CLI::Range(1, 1000000));
   optw->add_option("-o,--output", out, "output file (default: stdout)");
   optw->callback([] { emit(out, problem_to_json(generate_optw_random(rp)).dump(1) + "\n"); });

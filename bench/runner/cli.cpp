@@ -4,6 +4,7 @@
 
 #include "exsched/problem/types.hpp"
 
+#include "exsched/runner/checks.hpp"
 #include "exsched/runner/report.hpp"
 #include "exsched/runner/run.hpp"
 
@@ -59,7 +60,7 @@ void add_bench(CLI::App& app, int& exit_code) {
   rp->add_option("--markdown", rep.markdown_path, "also write the tables as markdown to this file");
   rp->add_option("--csv", rep.csv_path, "also write the rows as CSV to this file");
   rp->add_option("--time-shift", rep.time_shift_s, "shift of the shifted geometric mean time, seconds")
-      ->capture_default_str()->check(CLI::NonNegativeNumber);
+      ->capture_default_str()->check(cli_checks::non_negative());
   rp->add_option("--note", rep.note, "a line put under the markdown title (e.g. the command that made the results)");
   rp->callback([code] { guarded([&] { *code = report(rep); }); });
 }

@@ -99,5 +99,19 @@ TEST(ReadmeTable, EqualsTheRegistry) {
   EXPECT_EQ(r.out.find("\n\n"), std::string::npos);
 }
 
+// Range errors say what is allowed in a few words (CLI11's own checks print
+// the largest double in full).
+TEST(CliMessages, NumberRangesAreShortOneLiners) {
+  Scratch tmp;
+  const std::string tiny = exsched::testing::source_path("tests/data/good/tiny-solomon.txt").string();
+  const Ran r = cli({"solve", tiny, "--time-limit", "-1"}, tmp.path());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--time-limit: must be a number > 0, got '-1'"), std::string::npos) << r.err;
+  EXPECT_LT(r.err.size(), 120u) << r.err;
+  const Ran g = cli({"solve", tiny, "--gap", "nan"}, tmp.path());
+  EXPECT_EQ(g.code, 2);
+  EXPECT_NE(g.err.find("--gap: must be a number >= 0, got 'nan'"), std::string::npos) << g.err;
+}
+
 }  // namespace
 }  // namespace exsched::bench_test
