@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "exsched/problem/generators.hpp"
+#include "exsched/solvers/pipeline/gaps.hpp"
 
 namespace exsched::runner {
 
@@ -33,6 +34,14 @@ const std::vector<Family>& families() {
         {"min_window", Kind::real, 0, 1e300, {}, true},
         {"max_window", Kind::real, 0, 1e300, {}, true},
         {"reward", Kind::text, 0, 0, {"informed", "uniform"}}}},
+      // The office interval's gaps, each its own instance (generate_gaps).
+      {"office-gaps",
+       {{"requests", Kind::integer, 0, 64, {}},
+        {"interval", Kind::real, 0, 1e300, {}, true},
+        {"min_window", Kind::real, 0, 1e300, {}, true},
+        {"max_window", Kind::real, 0, 1e300, {}, true},
+        {"reward", Kind::text, 0, 0, {"informed", "uniform"}},
+        {"max_visits", Kind::integer, 0, 1e6, {}}}},  // leave out gaps with more candidate tasks
       {"optw-random",
        {{"visits", Kind::integer, 1, 1e6, {}},
         {"window_width", Kind::real, 0, 1e300, {}, true},
@@ -65,6 +74,21 @@ std::string text(const GridPoint& gp, const std::string& key, const std::string&
   for (const auto& [k, v] : gp)
     if (k == key) return v.get<std::string>();
   return fallback;
+}
+
+OfficeParams office_params(const GridPoint& gp, std::uint64_t seed) {
+  OfficeParams p;
+  p.seed = seed;
+  p.requests = static_cast<int>(num(gp, "requests", p.requests));
+  p.interval = num(gp, "interval", p.interval);
+  p.min_window = num(gp, "min_window", p.min_window);
+  p.max_window = num(gp, "max_window", p.max_window);
+  if (p.min_window > p.max_window)
+    throw InputError("office: min_window " + nlohmann::json(p.min_window).dump() + " > max_window " +
+                     nlohmann::json(p.max_window).dump());
+  p.exploration_reward = text(gp, "reward", "informed") == "uniform" ? ExplorationReward::uniform
+                                                                    : ExplorationReward::informed;
+  return p;
 }
 
 }  // namespace
@@ -115,20 +139,9 @@ void validate_generator_param(const std::string& generator, const std::string& k
 }
 
 Problem generate(const std::string& generator, const GridPoint& gp, std::uint64_t seed) {
-  if (generator == "office") {
-    OfficeParams p;
-    p.seed = seed;
-    p.requests = static_cast<int>(num(gp, "requests", p.requests));
-    p.interval = num(gp, "interval", p.interval);
-    p.min_window = num(gp, "min_window", p.min_window);
-    p.max_window = num(gp, "max_window", p.max_window);
-    if (p.min_window > p.max_window)
-      throw InputError("office: min_window " + nlohmann::json(p.min_window).dump() + " > max_window " +
-                       nlohmann::json(p.max_window).dump());
-    p.exploration_reward = text(gp, "reward", "informed") == "uniform" ? ExplorationReward::uniform
-                                                                      : ExplorationReward::informed;
-    return generate_office(p);
-  }
+  if (generator == "office") return generate_office(office_params(gp, seed));
+  if (generator == "office-gaps")
+    throw InputError("office-gaps: one instance per gap (generate_gaps), not one per seed");
   if (generator == "optw-random") {
     OptwRandomParams p;
     p.seed = seed;
@@ -140,6 +153,27 @@ Problem generate(const std::string& generator, const GridPoint& gp, std::uint64_
     return generate_optw_random(p);
   }
   throw InputError("unknown generator '" + generator + "'");
+}
+
+bool one_instance_per_gap(const std::string& generator) { return generator == "office-gaps"; }
+
+std::vector<GeneratedGap> generate_gaps(const std::string& generator, const GridPoint& gp, std::uint64_t seed) {
+  if (!one_instance_per_gap(generator)) throw InputError("generator '" + generator + "' does not make gaps");
+  // Exactly as the benchmarks of the gaps did: the office interval of this
+  // seed, its requests scheduled as the pipeline does (interval_gaps, no fill:
+  // only the requests count as used), and every non-empty gap in time order.
+  const Problem p = generate_office(office_params(gp, seed));
+  const double max_visits = num(gp, "max_visits", -1);
+  IntervalGaps between = interval_gaps(p);
+  if (between.status != Status::optimal)
+    throw InputError("office-gaps seed " + std::to_string(seed) + ": " + between.message);
+  std::vector<GeneratedGap> out;
+  for (std::size_t k = 0; k < between.problems.size(); ++k) {
+    const std::size_t n = between.problems[k].problem.visits.size();
+    if (n == 0 || (max_visits >= 0 && n > static_cast<std::size_t>(max_visits))) continue;
+    out.push_back({k, std::move(between.problems[k].problem)});
+  }
+  return out;
 }
 
 std::string grid_point_id(const GridPoint& gp, std::uint64_t seed) {

@@ -35,6 +35,21 @@ struct Slot {
   std::string family;
   GridPoint point;       // generator sources
   std::uint64_t seed = 0;
+  std::size_t gap = 0;   // per-gap generator sources: the gap's index in the interval
+};
+
+/// The gaps of one (grid point, seed) of a per-gap source, made once.
+class GapCache {
+ public:
+  const std::vector<GeneratedGap>& get(const InstanceSource& src, const GridPoint& gp, std::uint64_t seed) {
+    const std::string key = src.where + "|" + grid_point_id(gp, seed);
+    auto it = items_.find(key);
+    if (it == items_.end()) it = items_.emplace(key, generate_gaps(src.generator, gp, seed)).first;
+    return it->second;
+  }
+
+ private:
+  std::map<std::string, std::vector<GeneratedGap>> items_;
 };
 
 std::vector<std::string> glob_sorted(const std::string& pattern) {
@@ -81,7 +96,7 @@ void plan_files(const InstanceSource& src, const ExpandContext& ctx, std::vector
   }
 }
 
-void plan_generator(const InstanceSource& src, std::vector<Slot>& slots) {
+void plan_generator(const InstanceSource& src, GapCache& gaps, std::vector<Slot>& slots) {
   // Odometer over the grid, last key fastest.
   std::vector<std::size_t> at(src.grid.size(), 0);
   while (true) {
@@ -94,7 +109,16 @@ void plan_generator(const InstanceSource& src, std::vector<Slot>& slots) {
       s.seed = seed;
       s.family = src.family;
       s.id = src.family + "/" + grid_point_id(gp, seed);
-      slots.push_back(s);
+      if (!src.per_gap) {
+        slots.push_back(s);
+        continue;
+      }
+      for (const auto& g : gaps.get(src, gp, seed)) {
+        Slot t = s;
+        t.gap = g.gap;
+        t.id = s.id + "/gap=" + std::to_string(g.gap);
+        slots.push_back(std::move(t));
+      }
     }
     std::size_t i = src.grid.size();
     while (i > 0) {
@@ -108,7 +132,7 @@ void plan_generator(const InstanceSource& src, std::vector<Slot>& slots) {
 }
 
 std::shared_ptr<const Instance> materialize(const Slot& s, const ExpandContext& ctx,
-                                            const std::map<std::string, KnownValue>& known) {
+                                            const std::map<std::string, KnownValue>& known, GapCache& gaps) {
   auto inst = std::make_shared<Instance>();
   inst->id = s.id;
   inst->family = s.family;
@@ -119,8 +143,14 @@ std::shared_ptr<const Instance> materialize(const Slot& s, const ExpandContext& 
     if (auto it = known.find(fs::path(s.file).stem().string()); it != known.end()) inst->known = it->second;
     return inst;
   }
-  const Problem p = generate(s.src->generator, s.point, s.seed);
-  const std::string text = problem_to_json(p).dump(1) + "\n";
+  if (auto it = known.find(s.id); it != known.end()) inst->known = it->second;
+  std::string text;
+  if (s.src->per_gap) {
+    for (const auto& g : gaps.get(*s.src, s.point, s.seed))
+      if (g.gap == s.gap) text = problem_to_json(g.problem).dump(1) + "\n";
+  } else {
+    text = problem_to_json(generate(s.src->generator, s.point, s.seed)).dump(1) + "\n";
+  }
   inst->hash = content_hash(text);
   inst->format = "json";
   inst->path = (fs::path(ctx.cache_dir) / (inst->hash + ".json")).string();
@@ -147,7 +177,8 @@ Shard parse_shard(const std::string& text) {
   return s;
 }
 
-std::string job_id(const Instance& inst, const BackendEntry& b, std::uint64_t seed, const Limits& l) {
+std::string job_id(const Instance& inst, const BackendEntry& b, std::uint64_t seed, const Limits& l,
+                   std::size_t repeat) {
   // The canonical text; changing it changes every id, so it carries a version.
   std::string t = "exsched-job/1\ninstance=" + inst.hash + "\nformat=" + inst.format + "\nbackend=" + b.name +
                   "\ncommand=";
@@ -156,60 +187,103 @@ std::string job_id(const Instance& inst, const BackendEntry& b, std::uint64_t se
   for (const auto& [k, v] : b.options) t += k + '=' + v + '\x1f';
   t += "\nseed=" + std::to_string(seed) + "\ntime_limit_s=" + exact(l.time_limit_s) +
        "\nmemory_mb=" + exact(l.memory_mb) + "\nnode_limit=" + std::to_string(l.node_limit) + "\n";
+  if (repeat > 1) t += "repeat=" + std::to_string(repeat) + "\n";
   return content_hash(t);
 }
+
+namespace {
+
+/// One CSV line: fields split at commas outside double quotes; "" inside
+/// quotes is a quote. Returns false on an unterminated quote.
+bool split_csv(const std::string& line, std::vector<std::string>& out) {
+  out.assign(1, std::string());
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') out.back() += '"', ++i;
+      else if (c == '"') quoted = false;
+      else out.back() += c;
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      out.emplace_back();
+    } else {
+      out.back() += c;
+    }
+  }
+  return !quoted;
+}
+
+}  // namespace
 
 std::map<std::string, KnownValue> read_known(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot open");
-  auto split = [](const std::string& line) {
-    std::vector<std::string> f;
-    std::stringstream ss(line);
-    std::string x;
-    while (std::getline(ss, x, ',')) f.push_back(x);
-    return f;
+  auto fail = [&](int lineno, const std::string& what) -> void {
+    throw InputError(path + ":" + std::to_string(lineno) + ": " + what);
   };
   std::string line;
-  if (!std::getline(in, line)) throw InputError(path + ": line 1: missing header");
-  const auto head = split(line);
+  if (!std::getline(in, line)) fail(1, "missing header (expected columns instance,value[,proven])");
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  std::vector<std::string> head;
+  if (!split_csv(line, head)) fail(1, "unterminated quote in the header");
   auto col = [&](const std::string& n) -> long {
     const auto it = std::find(head.begin(), head.end(), n);
     return it == head.end() ? -1 : static_cast<long>(it - head.begin());
   };
   const long ci = col("instance"), cv = col("value"), cp = col("proven");
-  if (ci < 0 || cv < 0) throw InputError(path + ": line 1: header needs columns 'instance' and 'value'");
+  if (ci < 0 || cv < 0) fail(1, "header needs columns 'instance' and 'value' (got '" + line + "')");
+  const std::size_t need = static_cast<std::size_t>(std::max({ci, cv, cp})) + 1;
   std::map<std::string, KnownValue> out;
+  std::map<std::string, int> first_line;
+  std::vector<std::string> f;
   for (int lineno = 2; std::getline(in, line); ++lineno) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty()) continue;
-    const auto f = split(line);
-    const auto at = [&](long c) { return c >= 0 && static_cast<std::size_t>(c) < f.size() ? f[static_cast<std::size_t>(c)] : std::string(); };
+    if (!split_csv(line, f)) fail(lineno, "unterminated quote");
+    if (f.size() < need)
+      fail(lineno, "expected at least " + std::to_string(need) + " columns (" + std::to_string(f.size()) +
+                       " given): '" + line + "'");
+    const auto at = [&](long c) { return f[static_cast<std::size_t>(c)]; };
+    const std::string name = at(ci);
+    if (name.empty()) fail(lineno, "instance: empty");
     KnownValue kv;
     const std::string v = at(cv);
     const auto r = std::from_chars(v.data(), v.data() + v.size(), kv.value);
     if (v.empty() || r.ec != std::errc() || r.ptr != v.data() + v.size())
-      throw InputError(path + ": line " + std::to_string(lineno) + ": value: expected a number, got '" + v + "'");
-    kv.proven = at(cp) == "yes";
-    out[at(ci)] = kv;
+      fail(lineno, "value: expected a number, got '" + v + "'");
+    if (cp >= 0) {
+      const std::string pr = at(cp);
+      if (pr != "yes" && pr != "no") fail(lineno, "proven: expected yes or no, got '" + pr + "'");
+      kv.proven = pr == "yes";
+    }
+    if (const auto [it, fresh] = first_line.emplace(name, lineno); !fresh)
+      fail(lineno, "instance '" + name + "' listed twice (first on line " + std::to_string(it->second) + ")");
+    out[name] = kv;
   }
   return out;
 }
 
 std::vector<Job> expand(const Suite& suite, const ExpandContext& ctx) {
   std::vector<Slot> slots;
+  GapCache gaps;
   for (const auto& src : suite.instances) {
-    if (src.is_generator()) plan_generator(src, slots);
+    if (src.is_generator()) plan_generator(src, gaps, slots);
     else plan_files(src, ctx, slots);
   }
   std::map<std::string, KnownValue> known;
   for (const auto& k : suite.known) {
-    if (!ctx.data_dir && !fs::path(k).is_absolute()) continue;  // already said: data folder absent
-    const fs::path p = fs::path(k).is_absolute() ? fs::path(k) : fs::path(*ctx.data_dir) / k;
+    const bool beside_suite = k.rfind("./", 0) == 0 || k.rfind("../", 0) == 0;
+    if (!ctx.data_dir && !fs::path(k).is_absolute() && !beside_suite) continue;  // already said: data folder absent
+    const fs::path p = fs::path(k).is_absolute() ? fs::path(k)
+                       : beside_suite            ? fs::path(suite.source).parent_path() / k
+                                                 : fs::path(*ctx.data_dir) / k;
     if (!fs::exists(p)) {
       ctx.note("known '" + k + "': skipped: no such file (" + p.string() + "); no gaps for those instances");
       continue;
     }
-    for (const auto& [name, v] : read_known(p.string())) known.emplace(name, v);
+    for (const auto& [name, v] : read_known(p.string())) known.emplace(name, v);  // the first CSV naming it wins
   }
 
   std::vector<Job> jobs;
@@ -219,11 +293,13 @@ std::vector<Job> expand(const Suite& suite, const ExpandContext& ctx) {
   std::size_t index = 0;
   for (std::size_t si = 0; si < slots.size(); ++si) {
     for (const auto& b : suite.backends) {
-      for (const auto seed : b.seeds) {
+      for (std::size_t rs = 0; rs < b.seeds.size() * b.repeats; ++rs) {
+        const std::uint64_t seed = b.seeds[rs / b.repeats];
+        const std::size_t repeat = rs % b.repeats + 1;
         const std::size_t my_index = index++;
         if (!ctx.shard.contains(my_index)) continue;
         auto& inst = made[si];
-        if (!inst) inst = materialize(slots[si], ctx, known);
+        if (!inst) inst = materialize(slots[si], ctx, known, gaps);
         if (b.from_all && ctx.load) {
           auto& solver = solvers[b.name];
           if (!solver) solver = make_solver(b.name);
@@ -247,8 +323,9 @@ std::vector<Job> expand(const Suite& suite, const ExpandContext& ctx) {
         j.instance = inst;
         j.backend = &b;
         j.seed = seed;
+        j.repeat = repeat;
         j.limits = b.limits;
-        j.id = job_id(*inst, b, seed, j.limits);
+        j.id = job_id(*inst, b, seed, j.limits, repeat);
         jobs.push_back(std::move(j));
       }
     }

@@ -141,6 +141,7 @@ InstanceSource parse_source(const Ctx& c, const json& j, const std::string& wher
     c.fail(where + ".generator", "unknown generator '" + s.generator + "' (known: " + ns + ")");
   }
   if (s.family.empty()) s.family = s.generator;
+  s.per_gap = one_instance_per_gap(s.generator);
   if (!j.contains("seeds")) c.fail(where, "missing field \"seeds\" (instance seeds of the generator)");
   s.seeds = get_seeds(c, j["seeds"], where + ".seeds");
   if (j.contains("params")) {
@@ -168,6 +169,12 @@ InstanceSource parse_source(const Ctx& c, const json& j, const std::string& wher
   return s;
 }
 
+std::size_t get_repeats(const Ctx& c, const json& j, const std::string& where) {
+  if (!j.is_number_integer() || j.get<std::int64_t>() < 1 || j.get<std::int64_t>() > 1000)
+    c.fail(where, "expected an integer in 1..1000, got " + j.dump());
+  return j.get<std::size_t>();
+}
+
 std::string registered_names() {
   std::string s;
   for (const auto& b : backends()) s += (s.empty() ? "" : ", ") + b.name;
@@ -175,16 +182,17 @@ std::string registered_names() {
 }
 
 BackendEntry parse_backend(const Ctx& c, const json& j, const std::string& where, const Limits& limits,
-                           const std::vector<std::uint64_t>& seeds) {
+                           const std::vector<std::uint64_t>& seeds, std::size_t repeats) {
   BackendEntry b;
   b.where = where;
   b.limits = limits;
   b.seeds = seeds;
+  b.repeats = repeats;
   if (j.is_string()) {
     b.name = get_string(c, j, where);
   } else if (j.is_object()) {
-    reject_unknown(c, j, where, {"name", "label", "options", "command", "seeds", "time_limit_s", "memory_mb",
-                                 "grace_s", "node_limit"});
+    reject_unknown(c, j, where, {"name", "label", "options", "command", "seeds", "repeats", "time_limit_s",
+                                 "memory_mb", "grace_s", "node_limit"});
     if (!j.contains("name")) c.fail(where, "missing field \"name\"");
     b.name = get_string(c, j["name"], where + ".name");
     if (j.contains("label")) b.label = get_string(c, j["label"], where + ".label");
@@ -195,6 +203,7 @@ BackendEntry parse_backend(const Ctx& c, const json& j, const std::string& where
     }
     if (j.contains("command")) b.command = get_string_list(c, j["command"], where + ".command");
     if (j.contains("seeds")) b.seeds = get_seeds(c, j["seeds"], where + ".seeds");
+    if (j.contains("repeats")) b.repeats = get_repeats(c, j["repeats"], where + ".repeats");
     b.limits = parse_limits(c, j, where, limits);
   } else {
     c.fail(where, "expected a backend name or an object, got " + j.dump());
@@ -229,7 +238,7 @@ Suite parse_suite(const json& j, const std::string& source) {
   const Ctx c{source};
   if (!j.is_object()) throw InputError(source + ": expected a JSON object (an exsched suite)");
   reject_unknown(c, j, "", {"format", "version", "name", "description", "instances", "known", "backends", "seeds",
-                            "time_limit_s", "memory_mb", "grace_s", "node_limit"});
+                            "repeats", "time_limit_s", "memory_mb", "grace_s", "node_limit"});
   if (!j.contains("format") || j["format"] != "exsched-suite")
     c.fail("format", "expected \"exsched-suite\"");
   if (!j.contains("version") || j["version"] != 1) c.fail("version", "expected 1 (the only suite version)");
@@ -241,6 +250,7 @@ Suite parse_suite(const json& j, const std::string& source) {
   const Limits limits = parse_limits(c, j, "", Limits{});
   const std::vector<std::uint64_t> seeds = j.contains("seeds") ? get_seeds(c, j["seeds"], "seeds")
                                                                 : std::vector<std::uint64_t>{1};
+  const std::size_t repeats = j.contains("repeats") ? get_repeats(c, j["repeats"], "repeats") : 1;
   if (!j.contains("instances") || !j["instances"].is_array() || j["instances"].empty())
     c.fail("instances", "expected a non-empty list of instance sources");
   for (std::size_t i = 0; i < j["instances"].size(); ++i)
@@ -251,7 +261,7 @@ Suite parse_suite(const json& j, const std::string& source) {
   if (bj.is_string()) {
     if (bj != "all") c.fail("backends", "expected \"all\" or a list, got " + bj.dump());
     for (const auto& info : backends()) {
-      BackendEntry b = parse_backend(c, json(info.name), "backends(all:" + info.name + ")", limits, seeds);
+      BackendEntry b = parse_backend(c, json(info.name), "backends(all:" + info.name + ")", limits, seeds, repeats);
       b.from_all = true;
       s.backends.push_back(std::move(b));
     }
@@ -259,7 +269,7 @@ Suite parse_suite(const json& j, const std::string& source) {
   } else if (bj.is_array()) {
     if (bj.empty()) c.fail("backends", "empty list");
     for (std::size_t i = 0; i < bj.size(); ++i)
-      s.backends.push_back(parse_backend(c, bj[i], "backends[" + std::to_string(i) + "]", limits, seeds));
+      s.backends.push_back(parse_backend(c, bj[i], "backends[" + std::to_string(i) + "]", limits, seeds, repeats));
   } else {
     c.fail("backends", "expected \"all\" or a list, got " + bj.dump());
   }

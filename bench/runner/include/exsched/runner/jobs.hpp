@@ -42,6 +42,7 @@ struct Job {
   std::shared_ptr<const Instance> instance;
   const BackendEntry* backend = nullptr;   // points into the Suite
   std::uint64_t seed = 1;
+  std::size_t repeat = 1;                  // 1..backend->repeats
   Limits limits;
 };
 
@@ -63,15 +64,23 @@ struct ExpandContext {
 };
 
 /// id = hex64(FNV-1a of a canonical text of: instance content hash, format,
-/// backend name, command, options, seed, time limit, memory limit, node limit).
-std::string job_id(const Instance& inst, const BackendEntry& b, std::uint64_t seed, const Limits& l);
+/// backend name, command, options, seed, time limit, memory limit, node limit,
+/// and the repeat when it is 2 or more: the first run keeps the id it had
+/// before repeats existed).
+std::string job_id(const Instance& inst, const BackendEntry& b, std::uint64_t seed, const Limits& l,
+                   std::size_t repeat = 1);
 
 /// The shard's jobs, in index order. Jobs of backends expanded from "all"
 /// whose supports() rejects the instance are dropped (one note per backend).
 std::vector<Job> expand(const Suite& suite, const ExpandContext& ctx);
 
-/// Reads known-value CSVs (header with at least `instance` and `value`;
-/// optional `proven` yes/no). Key: the instance file's stem ("c101").
+/// Reads a known-value CSV: a header with at least `instance` and `value`
+/// (optional `proven`: yes/no; other columns ignored), then one line per
+/// instance. Fields may be double-quoted ("a,b"; "" is a quote). Key: the
+/// instance file's stem ("c101") or a generated instance's id
+/// ("office-gaps/seed=1/gap=0"). Every bad line is an InputError
+/// "PATH:LINE: ..." naming it: missing columns, a value that is not a
+/// number, proven other than yes/no, an instance listed twice.
 std::map<std::string, KnownValue> read_known(const std::string& path);
 
 }  // namespace exsched::runner

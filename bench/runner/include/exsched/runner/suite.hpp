@@ -35,6 +35,8 @@ struct InstanceSource {
   /// product is taken with the last key varying fastest.
   std::vector<std::pair<std::string, std::vector<nlohmann::json>>> grid;
   std::vector<std::uint64_t> seeds;   // generator sources: instance seeds
+  /// "office-gaps": the gaps of each office interval are the instances.
+  bool per_gap = false;
   bool is_generator() const { return !generator.empty(); }
 };
 
@@ -49,6 +51,9 @@ struct BackendEntry {
   /// With a command the name is not checked against this build's registry.
   std::vector<std::string> command;
   std::vector<std::uint64_t> seeds;   // solver seeds (the suite's unless overridden)
+  /// Identical runs of each (instance, seed): repeats of a latency
+  /// measurement (the report takes their median or minimum). Default 1.
+  std::size_t repeats = 1;
   Limits limits;                      // the suite's unless overridden
   bool from_all = false;              // expanded from "backends": "all"
 };
@@ -57,7 +62,9 @@ struct Suite {
   std::string source;                 // the file, for messages
   std::string name;
   std::vector<InstanceSource> instances;
-  std::vector<std::string> known;     // known-value CSVs, relative to the data folder
+  /// Known-value CSVs: relative to the data folder, or to the suite file's
+  /// folder when they start with "./" or "../".
+  std::vector<std::string> known;
   std::vector<BackendEntry> backends;
 };
 
