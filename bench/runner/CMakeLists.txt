@@ -10,6 +10,7 @@ add_library(exsched_runner
   progress.cpp
   run.cpp
   report.cpp
+  views.cpp
   merge.cpp
   cli.cpp)
 add_library(exsched::runner ALIAS exsched_runner)

@@ -61,6 +61,13 @@ void add_bench(CLI::App& app, int& exit_code) {
   rp->add_option("--time-shift", rep.time_shift_s, "shift of the shifted geometric mean time, seconds")
       ->capture_default_str()->check(CLI::NonNegativeNumber);
   rp->add_option("--note", rep.note, "a line put under the markdown title (e.g. the command that made the results)");
+  rp->add_option("--view", rep.view.view,
+                 "families (default: per-family summary), per-instance, optw, speedup, gaps or anytime (docs/bench.md)")
+      ->capture_default_str();
+  rp->add_option("--baseline", rep.view.baseline,
+                 "speedup: the label the others are compared with; gaps: the label whose shortfall is closed");
+  rp->add_option("--latency", rep.view.latency, "a cell's latency over its repeats: median or min")->capture_default_str();
+  rp->add_option("--family", rep.view.family, "only this family (views other than families)");
   rp->callback([code] { guarded([&] { *code = report(rep); }); });
 }
 

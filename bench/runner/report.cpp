@@ -123,7 +123,7 @@ void print_text(std::ostream& os, const std::vector<FamilyTable>& tables) {
   }
 }
 
-std::string markdown(const std::vector<FamilyTable>& tables, const std::vector<ojson>& recs, const ReportOptions& o) {
+std::string markdown_header(const std::vector<ojson>& recs, const ReportOptions& o) {
   std::ostringstream md;
   std::set<std::string> suites, builds, machines;
   std::string first = "~", last;
@@ -148,8 +148,15 @@ std::string markdown(const std::vector<FamilyTable>& tables, const std::vector<o
   if (!o.note.empty()) md << o.note << "\n\n";
   md << "- results: `" << o.input << "` (" << recs.size() << " records)\n- suite: " << join(suites)
      << "\n- exsched: " << join(builds) << "\n- machine: " << join(machines) << "\n- finished: " << first << " to "
-     << last << "\n- time: the harness's solve time (the runner's wall time when the child wrote none); sgm = "
-     << "shifted geometric mean, shift " << fmt_num(o.time_shift_s) << " s\n\n";
+     << last << "\n- time: the harness's solve time (the runner's wall time when the child wrote none)";
+  if (o.view.view == "families") md << "; sgm = shifted geometric mean, shift " << fmt_num(o.time_shift_s) << " s";
+  md << "\n\n";
+  return md.str();
+}
+
+std::string markdown(const std::vector<FamilyTable>& tables, const std::vector<ojson>& recs, const ReportOptions& o) {
+  std::ostringstream md;
+  md << markdown_header(recs, o);
   for (const auto& t : tables) {
     md << "## " << t.family << "\n\nObjectives, in priority order: " << objectives_line(t) << ".\n\n|";
     const auto h = headers();
@@ -326,6 +333,23 @@ int report(const ReportOptions& opt) {
     recs.push_back(std::move(l.value));
   }
   if (dups) say(std::to_string(dups) + " duplicate job record(s) ignored (first kept)");
+  if (opt.view.view != "families") {
+    const auto tables = make_view(recs, opt.view);
+    std::cout << "exsched bench report: " << opt.input << " (" << recs.size() << " records; view " << opt.view.view
+              << ")\n" << table_text(tables);
+    std::cout.flush();
+    if (!opt.markdown_path.empty())
+      write_file_atomically(opt.markdown_path, markdown_header(recs, opt) + table_markdown(tables));
+    if (!opt.csv_path.empty()) write_file_atomically(opt.csv_path, table_csv(tables));
+    std::size_t rejected = 0;
+    for (const auto& r : recs)
+      rejected += field(r, "check").is_object() && !field(r, "check").value("valid", false);
+    if (rejected) {
+      say("WARNING: " + std::to_string(rejected) + " schedule(s) returned by a backend were rejected by the checker");
+      return 1;
+    }
+    return 0;
+  }
   const auto tables = summarize(recs, opt.time_shift_s);
   std::cout << "exsched bench report: " << opt.input << " (" << recs.size() << " records; time = solve time, sgm shift "
             << fmt_num(opt.time_shift_s) << " s)\n";

@@ -6,6 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "exsched/runner/views.hpp"
+
 namespace exsched::runner {
 
 /// One row: one backend label on one instance family.
@@ -50,6 +52,7 @@ struct ReportOptions {
   std::string csv_path;
   double time_shift_s = 1.0;
   std::string note;           // a line for the markdown header (e.g. the command)
+  ViewOptions view;           // which tables (default: the per-family summary)
 };
 /// Prints the tables; returns 1 when any returned schedule was rejected by
 /// the checker (after writing every output), else 0.
