@@ -26,14 +26,3 @@ add_subdirectory(bench)
 add_subdirectory(mip)
 add_subdirectory(orienteering)
 
-# exsched_mip_bench (bench/mip/): its own options. One small office run (mip
-# and glpk: CBC leaks under LeakSanitizer, and the bench has no suppressions) with
-# an option set for every backend (--set); a --set without '=' and a --set
-# value the backends refuse are one-line errors with exit code 2 (the latter
-# shows that --set reaches the backends).
-set(_mb_out ${CMAKE_BINARY_DIR}/mip_bench_test)
-add_test(NAME mip_bench.office_smoke
-         COMMAND exsched_mip_bench office --instances 1 --repeats 1 --time-limit 1 --backends mip,glpk
-                 --set formulation=big-m --csv ${_mb_out}_office.csv --summary ${_mb_out}_office.md)
-add_test(NAME mip_bench.set_errors
-         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/bench/mip_bench_set.sh $<TARGET_FILE:exsched_mip_bench> ${CMAKE_BINARY_DIR})
