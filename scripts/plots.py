@@ -16,6 +16,11 @@ Writes into DIR (default: a "plots" folder next to the first results file):
                       instance) within t seconds.
   latency.png         solve time against instance size (visits), log-log.
   anytime.png         mean of value(t) / target over each family's jobs.
+  scaling.png         per backend against instance size (visits), one row per
+                      family: the median solve time (log-log; killed or failed
+                      jobs at their wall time) and the mean quality, the first
+                      objective over the best valid value of any backend on
+                      the instance (0 without a valid schedule).
 Needs matplotlib (Debian's python3-matplotlib, installed by scripts/setup.sh).
 """
 import argparse
@@ -250,6 +255,53 @@ def plot_anytime(fams, out):
     plt.close(fig)
 
 
+def plot_scaling(fams, out):
+    fig, axes = plt.subplots(len(fams), 2, figsize=(11, 4 * len(fams)), squeeze=False)
+    for (ax_t, ax_q), (fam, recs) in zip(axes, fams.items()):
+        sized = [r for r in recs if isinstance(r.get("visits"), int) and r["visits"] > 0]
+        senses = next((r.get("senses") for r in sized if r.get("senses")), ["max"])
+        maximize = senses[0] != "min"
+        best = {}
+        for r in sized:
+            if valid(r) and r.get("objective"):
+                v = next(iter(r["objective"].values()))
+                k = instance_key(r)
+                if isinstance(v, (int, float)):
+                    best[k] = v if k not in best else (max(best[k], v) if maximize else min(best[k], v))
+        for l in labels_of(sized):
+            mine = [r for r in sized if r.get("label") == l]
+            times, quality = collections.defaultdict(list), collections.defaultdict(list)
+            for r in mine:
+                n = r["visits"]
+                times[n].append(max(solve_time(r) if r.get("killed") is None else r.get("wall_time_s", 0.0), 1e-7))
+                b = best.get(instance_key(r))
+                q = 0.0
+                if valid(r) and r.get("objective") and b:
+                    v = next(iter(r["objective"].values()))
+                    q = v / b if maximize else (b / v if v else 0.0)
+                quality[n].append(q)
+            xs = sorted(times)
+            if not xs:
+                continue
+            ax_t.plot(xs, [sorted(times[x])[len(times[x]) // 2] for x in xs], marker="o", markersize=3, label=l)
+            ax_q.plot(xs, [sum(quality[x]) / len(quality[x]) for x in xs], marker="o", markersize=3, label=l)
+        ax_t.set_xscale("log")
+        ax_t.set_yscale("log")
+        ax_t.set_xlabel("visits")
+        ax_t.set_ylabel("median solve time (s)")
+        ax_t.set_title(f"{fam}: time against size")
+        ax_q.set_xscale("log")
+        ax_q.set_xlabel("visits")
+        ax_q.set_ylabel("mean value / best value on the instance")
+        ax_q.set_ylim(-0.02, 1.05)
+        ax_q.set_title(f"{fam}: quality against size")
+        legend(ax_t)
+        legend(ax_q)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "scaling.png"), dpi=120)
+    plt.close(fig)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("results", nargs="+")
@@ -265,7 +317,8 @@ def main():
     plot_time_to_target(fams, out)
     plot_latency(recs, out)
     plot_anytime(fams, out)
-    print(f"plots.py: {len(recs)} records -> {out}/{{profile,time_to_target,latency,anytime}}.png")
+    plot_scaling(fams, out)
+    print(f"plots.py: {len(recs)} records -> {out}/{{profile,time_to_target,latency,anytime,scaling}}.png")
 
 
 if __name__ == "__main__":

@@ -83,7 +83,7 @@ TEST(BenchScripts, PlotsFromTheJsonLines) {
   const Ran r = run({"/usr/bin/python3", script("plots.py"), results.string(), "--out", (tmp / "plots").string()},
                     tmp.path());
   ASSERT_EQ(r.code, 0) << r.err;
-  for (const char* png : {"profile.png", "time_to_target.png", "latency.png", "anytime.png"})
+  for (const char* png : {"profile.png", "time_to_target.png", "latency.png", "anytime.png", "scaling.png"})
     EXPECT_GT(fs::file_size(tmp / "plots" / png), 1000u) << png;
 }
 
