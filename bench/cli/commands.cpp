@@ -120,6 +120,7 @@ void add_solve(CLI::App& app) {
   static double time_limit = 60.0, gap = 1e-9;
   static std::uint64_t seed = 1;
   static long long nodes = -1;
+  static int warmup = 0;
   static std::vector<std::string> opts;
   cmd->add_option("INSTANCE", path, "instance file (json, optw or tsptw)")->required();
   cmd->add_option("--backend,-b", backend, "backend name (see `exsched backends`)")->capture_default_str();
@@ -133,6 +134,10 @@ void add_solve(CLI::App& app) {
   cmd->add_option("--format", fmt, "auto|json|optw|tsptw")->capture_default_str();
   cmd->add_option("--opt", opts, "backend option KEY=VALUE (repeatable; see `exsched backends --options`)");
   cmd->add_option("--log-level", level, "quiet|warning|info|debug")->capture_default_str();
+  cmd->add_option("--warmup", warmup,
+                  "solve this many times first (same options, each at most min(time limit, 0.25 s), a fresh "
+                  "backend object each, results discarded), so that the measured solve runs in a warm process")
+      ->capture_default_str()->check(CLI::Range(0, 100));
   cmd->add_option("-o,--output", out, "solution file (default: stdout)");
   cmd->add_option("--write-model", model_out,
                   "also write the MIP our exact backends solve (the gap orienteering model, or the request "
@@ -163,6 +168,9 @@ void add_solve(CLI::App& app) {
       cr.result.backend = backend;
       cr.result.message = s.reason;
     } else {
+      SolveOptions warm = so;
+      warm.time_limit_s = std::min(so.time_limit_s, 0.25);
+      for (int i = 0; i < warmup; ++i) (void)make_solver(backend)->solve(p, warm);
       cr = solve_and_check(*solver, p, so);
     }
     const auto j = solution_to_json(p, cr.result, cr.checked ? &cr.report : nullptr);

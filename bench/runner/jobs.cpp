@@ -188,6 +188,7 @@ std::string job_id(const Instance& inst, const BackendEntry& b, std::uint64_t se
   t += "\nseed=" + std::to_string(seed) + "\ntime_limit_s=" + exact(l.time_limit_s) +
        "\nmemory_mb=" + exact(l.memory_mb) + "\nnode_limit=" + std::to_string(l.node_limit) + "\n";
   if (repeat > 1) t += "repeat=" + std::to_string(repeat) + "\n";
+  if (b.warmup > 0) t += "warmup=" + std::to_string(b.warmup) + "\n";
   return content_hash(t);
 }
 

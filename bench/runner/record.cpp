@@ -163,6 +163,7 @@ ojson make_record(const Job& job, const ChildOutcome& out, const Problem* proble
   if (!b.command.empty()) r["command"] = b.command;
   r["seed"] = job.seed;
   r["repeat"] = job.repeat;
+  if (b.warmup > 0) r["warmup"] = b.warmup;
   r["time_limit_s"] = job.limits.time_limit_s;
   r["memory_mb"] = job.limits.memory_mb;
   if (job.limits.node_limit >= 0) r["node_limit"] = job.limits.node_limit;

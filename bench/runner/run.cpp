@@ -67,6 +67,7 @@ std::vector<std::string> child_argv(const Job& j, const std::string& solution) {
                      "--seed", std::to_string(j.seed), "--format", j.instance->format, "--log-level", "warning",
                      "-o", solution});
   if (j.limits.node_limit >= 0) a.insert(a.end(), {"--node-limit", std::to_string(j.limits.node_limit)});
+  if (b.warmup > 0) a.insert(a.end(), {"--warmup", std::to_string(b.warmup)});
   for (const auto& [k, v] : b.options) a.insert(a.end(), {"--opt", k + "=" + v});
   return a;
 }

@@ -175,6 +175,12 @@ std::size_t get_repeats(const Ctx& c, const json& j, const std::string& where) {
   return j.get<std::size_t>();
 }
 
+int get_warmup(const Ctx& c, const json& j, const std::string& where) {
+  if (!j.is_number_integer() || j.get<std::int64_t>() < 0 || j.get<std::int64_t>() > 100)
+    c.fail(where, "expected an integer in 0..100, got " + j.dump());
+  return j.get<int>();
+}
+
 std::string registered_names() {
   std::string s;
   for (const auto& b : backends()) s += (s.empty() ? "" : ", ") + b.name;
@@ -182,17 +188,18 @@ std::string registered_names() {
 }
 
 BackendEntry parse_backend(const Ctx& c, const json& j, const std::string& where, const Limits& limits,
-                           const std::vector<std::uint64_t>& seeds, std::size_t repeats) {
+                           const std::vector<std::uint64_t>& seeds, std::size_t repeats, int warmup) {
   BackendEntry b;
   b.where = where;
   b.limits = limits;
   b.seeds = seeds;
   b.repeats = repeats;
+  b.warmup = warmup;
   if (j.is_string()) {
     b.name = get_string(c, j, where);
   } else if (j.is_object()) {
-    reject_unknown(c, j, where, {"name", "label", "options", "command", "seeds", "repeats", "time_limit_s",
-                                 "memory_mb", "grace_s", "node_limit"});
+    reject_unknown(c, j, where, {"name", "label", "options", "command", "seeds", "repeats", "warmup",
+                                 "time_limit_s", "memory_mb", "grace_s", "node_limit"});
     if (!j.contains("name")) c.fail(where, "missing field \"name\"");
     b.name = get_string(c, j["name"], where + ".name");
     if (j.contains("label")) b.label = get_string(c, j["label"], where + ".label");
@@ -204,6 +211,7 @@ BackendEntry parse_backend(const Ctx& c, const json& j, const std::string& where
     if (j.contains("command")) b.command = get_string_list(c, j["command"], where + ".command");
     if (j.contains("seeds")) b.seeds = get_seeds(c, j["seeds"], where + ".seeds");
     if (j.contains("repeats")) b.repeats = get_repeats(c, j["repeats"], where + ".repeats");
+    if (j.contains("warmup")) b.warmup = get_warmup(c, j["warmup"], where + ".warmup");
     b.limits = parse_limits(c, j, where, limits);
   } else {
     c.fail(where, "expected a backend name or an object, got " + j.dump());
@@ -238,7 +246,7 @@ Suite parse_suite(const json& j, const std::string& source) {
   const Ctx c{source};
   if (!j.is_object()) throw InputError(source + ": expected a JSON object (an exsched suite)");
   reject_unknown(c, j, "", {"format", "version", "name", "description", "instances", "known", "backends", "seeds",
-                            "repeats", "time_limit_s", "memory_mb", "grace_s", "node_limit"});
+                            "repeats", "warmup", "time_limit_s", "memory_mb", "grace_s", "node_limit"});
   if (!j.contains("format") || j["format"] != "exsched-suite")
     c.fail("format", "expected \"exsched-suite\"");
   if (!j.contains("version") || j["version"] != 1) c.fail("version", "expected 1 (the only suite version)");
@@ -251,6 +259,7 @@ Suite parse_suite(const json& j, const std::string& source) {
   const std::vector<std::uint64_t> seeds = j.contains("seeds") ? get_seeds(c, j["seeds"], "seeds")
                                                                 : std::vector<std::uint64_t>{1};
   const std::size_t repeats = j.contains("repeats") ? get_repeats(c, j["repeats"], "repeats") : 1;
+  const int warmup = j.contains("warmup") ? get_warmup(c, j["warmup"], "warmup") : 0;
   if (!j.contains("instances") || !j["instances"].is_array() || j["instances"].empty())
     c.fail("instances", "expected a non-empty list of instance sources");
   for (std::size_t i = 0; i < j["instances"].size(); ++i)
@@ -261,7 +270,7 @@ Suite parse_suite(const json& j, const std::string& source) {
   if (bj.is_string()) {
     if (bj != "all") c.fail("backends", "expected \"all\" or a list, got " + bj.dump());
     for (const auto& info : backends()) {
-      BackendEntry b = parse_backend(c, json(info.name), "backends(all:" + info.name + ")", limits, seeds, repeats);
+      BackendEntry b = parse_backend(c, json(info.name), "backends(all:" + info.name + ")", limits, seeds, repeats, warmup);
       b.from_all = true;
       s.backends.push_back(std::move(b));
     }
@@ -269,7 +278,7 @@ Suite parse_suite(const json& j, const std::string& source) {
   } else if (bj.is_array()) {
     if (bj.empty()) c.fail("backends", "empty list");
     for (std::size_t i = 0; i < bj.size(); ++i)
-      s.backends.push_back(parse_backend(c, bj[i], "backends[" + std::to_string(i) + "]", limits, seeds, repeats));
+      s.backends.push_back(parse_backend(c, bj[i], "backends[" + std::to_string(i) + "]", limits, seeds, repeats, warmup));
   } else {
     c.fail("backends", "expected \"all\" or a list, got " + bj.dump());
   }

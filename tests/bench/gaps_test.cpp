@@ -120,6 +120,31 @@ TEST(BenchGaps, RepeatsAreSeparateJobsAndTheFirstKeepsTheIdOfARunWithoutRepeats)
   }
 }
 
+TEST(BenchGaps, WarmupSolvesRunInTheChildAndChangeTheJobId) {
+  Scratch tmp;
+  const char* cold = R"({"format": "exsched-suite", "version": 1, "name": "w",
+    "instances": [{"generator": "office-gaps", "seeds": [1]}], "backends": ["hill-climb"], "time_limit_s": 1})";
+  std::string warm = cold;
+  warm.replace(warm.find("\"time_limit_s\""), 0, "\"warmup\": 2, ");
+  const auto a = runner::expand(runner::parse_suite(nlohmann::json::parse(cold), "a.json"), context(tmp));
+  const auto b = runner::expand(runner::parse_suite(nlohmann::json::parse(warm), "b.json"), context(tmp));
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_NE(a[0].id, b[0].id);
+  EXPECT_EQ(b[0].backend->warmup, 2);
+  write_text(tmp / "s.json", warm);
+  const Ran r = cli({"bench", "run", (tmp / "s.json").string(), "-o", (tmp / "r.jsonl").string()}, tmp.path());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto recs = read_records(tmp / "r.jsonl");
+  ASSERT_EQ(recs.size(), b.size());
+  for (const auto& rec : recs) {
+    EXPECT_EQ(rec["warmup"], 2);
+    EXPECT_TRUE(rec["check"]["valid"].get<bool>()) << rec;
+  }
+  std::string bad = cold;
+  bad.replace(bad.find("\"time_limit_s\""), 0, "\"warmup\": -1, ");
+  EXPECT_THROW(runner::parse_suite(nlohmann::json::parse(bad), "c.json"), InputError);
+}
+
 TEST(BenchGaps, KnownCsvReaderNamesTheFileAndLineOfEveryBadLine) {
   Scratch tmp;
   struct Case {

@@ -65,8 +65,8 @@ struct ExpandContext {
 
 /// id = hex64(FNV-1a of a canonical text of: instance content hash, format,
 /// backend name, command, options, seed, time limit, memory limit, node limit,
-/// and the repeat when it is 2 or more: the first run keeps the id it had
-/// before repeats existed).
+/// the repeat when it is 2 or more and the warm-up solves when there are any:
+/// a job without them keeps the id it had before they existed).
 std::string job_id(const Instance& inst, const BackendEntry& b, std::uint64_t seed, const Limits& l,
                    std::size_t repeat = 1);
 

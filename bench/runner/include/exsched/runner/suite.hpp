@@ -54,6 +54,9 @@ struct BackendEntry {
   /// Identical runs of each (instance, seed): repeats of a latency
   /// measurement (the report takes their median or minimum). Default 1.
   std::size_t repeats = 1;
+  /// Warm-up solves in the child before the measured one (`exsched solve
+  /// --warmup N`): the latency of a solve in a warm process. Default 0.
+  int warmup = 0;
   Limits limits;                      // the suite's unless overridden
   bool from_all = false;              // expanded from "backends": "all"
 };
