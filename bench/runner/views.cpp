@@ -302,7 +302,7 @@ Table optw_summary(const Family& F) {
 std::vector<Table> speedup_tables(const Family& F, const ViewOptions& o) {
   Table lat;
   lat.title = F.name + ": latency per instance";
-  lat.head = {"backend", "instances", "optimal", "checker-valid", o.latency + " latency ms", "mean latency ms",
+  lat.head = {"backend", "instances", "optimal", "checker-valid", "median latency ms", "mean latency ms",
               "max latency ms"};
   for (const auto& l : F.labels) {
     std::vector<double> t;
@@ -400,7 +400,7 @@ Table gaps_table(const Family& F, const ViewOptions& o) {
   t.head = {"backend", "instances", "checker-valid", "mean value", "% of reference", "at reference",
             o.baseline.empty() ? std::string("closes % of the first backend's shortfall")
                                : "closes % of " + o.baseline + "'s shortfall",
-            o.latency + " latency ms", "mean latency ms", "max latency ms"};
+            "median latency ms", "mean latency ms", "max latency ms"};
   const std::string base = o.baseline.empty() ? F.labels.front() : o.baseline;
   std::size_t proven = 0, known = 0;
   for (const auto& i : F.instances) {

@@ -142,7 +142,7 @@ TEST(BenchViews, SpeedupTakesTheMedianOrMinimumOverRepeatsPerInstance) {
   o.latency = "min";
   ts = runner::make_view(recs(xs), o);
   EXPECT_EQ(cell(find(ts, "fam: speed-up over b"), 0, "median speed-up"), "5.25x");  // 10/1 and 2/4
-  EXPECT_EQ(cell(find(ts, "fam: latency per instance"), 0, "min latency ms"), "2.500");  // 1 and 4 ms
+  EXPECT_EQ(cell(find(ts, "fam: latency per instance"), 0, "median latency ms"), "2.500");  // minima 1 and 4 ms
 }
 
 TEST(BenchViews, GapsMeasureAgainstTheReferenceAndTheBaselinesShortfall) {
