@@ -87,5 +87,31 @@ TEST(BenchScripts, PlotsFromTheJsonLines) {
     EXPECT_GT(fs::file_size(tmp / "plots" / png), 1000u) << png;
 }
 
+// README.md's backends table is the output of `exsched backends --markdown`
+// (so a new registry line cannot leave the README behind, and the table is
+// one block that renders: no blank line inside it).
+TEST(ReadmeTable, EqualsTheRegistry) {
+  Scratch tmp;
+  const Ran r = cli({"backends", "--markdown"}, tmp.path());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string readme = read_text(exsched::testing::source_path("README.md"));
+  EXPECT_NE(readme.find(r.out), std::string::npos) << "README.md's table differs from:\n" << r.out;
+  EXPECT_EQ(r.out.find("\n\n"), std::string::npos);
+}
+
+// Range errors say what is allowed in a few words (CLI11's own checks print
+// the largest double in full).
+TEST(CliMessages, NumberRangesAreShortOneLiners) {
+  Scratch tmp;
+  const std::string tiny = exsched::testing::source_path("tests/data/good/tiny-solomon.txt").string();
+  const Ran r = cli({"solve", tiny, "--time-limit", "-1"}, tmp.path());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("--time-limit: must be a number > 0, got '-1'"), std::string::npos) << r.err;
+  EXPECT_LT(r.err.size(), 120u) << r.err;
+  const Ran g = cli({"solve", tiny, "--gap", "nan"}, tmp.path());
+  EXPECT_EQ(g.code, 2);
+  EXPECT_NE(g.err.find("--gap: must be a number >= 0, got 'nan'"), std::string::npos) << g.err;
+}
+
 }  // namespace
 }  // namespace exsched::bench_test
