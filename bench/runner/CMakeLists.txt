@@ -11,6 +11,7 @@ add_library(exsched_runner
   run.cpp
   report.cpp
   views.cpp
+  views_latency.cpp
   merge.cpp
   cli.cpp)
 add_library(exsched::runner ALIAS exsched_runner)
