@@ -1,0 +1,218 @@
+// `dp`: an exact gap backend by labeling (dynamic programming over partial
+// routes) with decremental state-space relaxation (docs/dp.md). Every pass
+// solves a relaxation exactly in which only the "critical" resources (visits,
+// or whole mutex groups) must not repeat; its optimum bounds the problem.
+// When the best route of a pass repeats nothing, it is optimal; otherwise
+// what it repeats becomes critical and the next pass starts.
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "exsched/problem/check.hpp"
+#include "exsched/solvers/collaborators.hpp"
+#include "exsched/solvers/log.hpp"
+#include "exsched/solvers/objective.hpp"
+#include "exsched/solvers/options.hpp"
+#include "exsched/solvers/solver.hpp"
+#include "labeling.hpp"
+
+namespace exsched {
+
+namespace {
+
+enum class Add { all, one };
+
+struct DpOptions {
+  std::string primal_start = "ils";
+  double primal_start_time = 1.0;
+  long long primal_start_idle = 20;
+  long long label_limit = 4000000;
+  Add dssr_add = Add::all;
+  bool completion_bound = true;
+};
+
+// Index of the objective the labeling maximises (the first reward objective).
+int reward_objective(const Problem& p) {
+  for (std::size_t i = 0; i < p.objectives.size(); ++i)
+    if (p.objectives[i].kind == ObjectiveKind::optional_reward || p.objectives[i].kind == ObjectiveKind::total_reward)
+      return static_cast<int>(i);
+  return -1;
+}
+
+class DpSolver final : public Backend<DpOptions> {
+ public:
+  explicit DpSolver(const Collaborators& c) : collaborators_(c), table_(make_table(c)) {}
+  std::string name() const override { return "dp"; }
+
+  Support supports(const Problem& p) const override {
+    if (p.robots.size() != 1)
+      return {false, "dp: one robot only (the problem has " + std::to_string(p.robots.size()) + ")"};
+    if (p.has_required())
+      return {false, "dp: a gap backend takes optional visits only (the pipeline splits a problem with requests into gaps)"};
+    for (const Objective& o : p.objectives)
+      if (o.kind == ObjectiveKind::travel_time) return {false, "dp: objective '" + o.name + "' minimises travel time"};
+    if (reward_objective(p) < 0) return {false, "dp: no reward objective (optional_reward or total_reward) to maximise"};
+    const Robot& r = p.robots[0];
+    if (!std::isfinite(r.t_begin) || !std::isfinite(r.t_end)) return {false, "dp: the robot's interval must be finite"};
+    for (const Visit& v : p.visits)
+      if (!v.reward.is_constant()) return {false, "dp: time-dependent rewards are not supported yet"};
+    return {};
+  }
+
+ protected:
+  const OptionTable<DpOptions>& table() const override { return table_; }
+  Result do_solve(const Problem& p, const SolveOptions& opt, const DpOptions& o, const Deadline& clock) override;
+
+ private:
+  static OptionTable<DpOptions> make_table(const Collaborators& c) {
+    using O = DpOptions;
+    std::vector<std::string> starts = {"none"};
+    for (const std::string& n : c.heuristic_names()) starts.push_back(n);
+    OptionTable<O> t;
+    t.text("primal-start", &O::primal_start, starts, "gap heuristic whose schedule is the first incumbent (none: no start)")
+        .number("primal-start-time", &O::primal_start_time, 0, 1e6,
+                "seconds at most for the primal start (also capped at 5% of the limit)")
+        .number("primal-start-idle", &O::primal_start_idle, 1, 1e9,
+                "the primal start stops after this many iterations without a better solution")
+        .number("label-limit", &O::label_limit, 1, 1e10,
+                "labels stored at once in one labeling pass (memory: about 60 bytes each); reaching it ends the "
+                "solve with status node_limit, the incumbent and the bound of the last finished pass")
+        .choice("dssr-add", &O::dssr_add, {{"all", Add::all}, {"one", Add::one}},
+                "resources (visits, or mutex groups) a pass's best route repeats that become critical: all of "
+                "them, or the most repeated one")
+        .flag("completion-bound", &O::completion_bound,
+              "prune with the backward bound on the reward still collectable from a visit at a start time "
+              "(false: only the effective windows and the sum of the unused rewards)");
+    return t;
+  }
+
+  Collaborators collaborators_;
+  OptionTable<DpOptions> table_;
+};
+
+Result DpSolver::do_solve(const Problem& p, const SolveOptions& opt, const DpOptions& o, const Deadline& clock) {
+  Result res;
+  const int obj = reward_objective(p);
+  const dp::Instance in = dp::prepare(p);
+  res.stats["visits_kept"] = in.n;
+
+  // The incumbent: the empty route, the caller's schedule, a primal start.
+  dp::Incumbent inc;
+  auto offer = [&](const Schedule& s) {
+    if (!check(p, s).valid()) return;
+    const double v = evaluate_objectives(p, s)[static_cast<std::size_t>(obj)];
+    if (!inc.has || v > inc.value) inc.has = true, inc.value = v, inc.schedule = s;
+  };
+  if (in.direct) offer(Schedule{{Route{}}});
+  if (opt.incumbent) offer(*opt.incumbent);
+  if (o.primal_start != "none" && in.n > 0)
+    if (auto h = collaborators_.make_heuristic(o.primal_start)) {
+      SolveOptions sub;
+      sub.seed = opt.seed;
+      sub.log_level = LogLevel::quiet;
+      sub.time_limit_s = std::isfinite(opt.time_limit_s) ? std::min(o.primal_start_time, 0.05 * opt.time_limit_s)
+                                                         : o.primal_start_time;
+      sub.idle_limit = o.primal_start_idle;
+      const Result hr = h->solve(p, sub);
+      if (has_schedule(hr)) offer(hr.schedule);
+      if (inc.has) res.stats["primal_start_reward"] = inc.value;
+    }
+
+  const dp::CompletionBound cb = o.completion_bound ? dp::backward_bound(in, clock, o.label_limit) : dp::window_bound(in);
+  res.stats["backward_labels"] = static_cast<double>(cb.labels());
+  res.stats["completion_bound_complete"] = cb.complete() ? 1.0 : 0.0;
+  res.stats["backward_time_s"] = clock.elapsed_s();
+
+  // The bound before any pass: the best first step's potential.
+  double bound = in.direct ? 0.0 : dp::kNone;
+  for (int w = 0; w < in.n; ++w) {
+    const auto uw = static_cast<std::size_t>(w);
+    const double g = cb.at(w, std::max(in.first_arrival[uw], in.open[uw]));
+    if (g != dp::kNone)
+      bound = std::max(bound, in.reward[uw] + std::min(g - in.reward[uw], in.cap_total - in.res_cap[static_cast<std::size_t>(in.resource[uw])]));
+  }
+  if (inc.has) bound = std::max(bound, inc.value);
+  res.stats["initial_bound"] = bound;
+
+  dp::Critical crit;
+  crit.bit.assign(static_cast<std::size_t>(in.resources), -1);
+  for (int w = 0; w < in.n; ++w)
+    if (in.zero_cycle[static_cast<std::size_t>(w)]) crit.add(in.resource[static_cast<std::size_t>(w)]);
+  res.stats["zero_cycle_critical"] = crit.count;
+
+  long long nodes = 0, created = 0, dominated = 0, pruned = 0, peak = 0;
+  int iterations = 0;
+  Status status = Status::error;
+  std::string message;
+  const dp::PassLimits lim{&clock, o.label_limit, opt.node_limit, &nodes};
+  while (bound != dp::kNone) {
+    if (clock.expired()) {
+      status = Status::time_limit;
+      break;
+    }
+    const dp::PassResult pr = dp::label_pass(in, cb, crit, inc, opt.relative_gap, lim);
+    created += pr.created, dominated += pr.dominated, pruned += pr.pruned, peak = std::max(peak, pr.peak);
+    if (pr.end != dp::PassEnd::done) {
+      status = pr.end == dp::PassEnd::time_limit ? Status::time_limit : Status::node_limit;
+      if (pr.end == dp::PassEnd::label_limit)
+        message = "label budget reached (label-limit " + std::to_string(o.label_limit) + ") in pass " +
+                  std::to_string(iterations + 1);
+      break;
+    }
+    ++iterations;
+    // This pass's relaxation, less what could not beat the incumbent.
+    const double threshold = dp::prune_threshold(inc, opt.relative_gap);
+    const double pass_bound = std::max(threshold, pr.best_relaxed);
+    res.stats["bound_iter_" + std::to_string(iterations)] = pass_bound;
+    bound = std::min(bound, pass_bound);
+    if (pr.best_relaxed <= threshold) {
+      status = inc.has ? Status::optimal : Status::infeasible;
+      break;
+    }
+    const std::vector<int> rep = dp::repeated_resources(in, pr.best_route);
+    if (rep.empty()) {  // cannot happen: an elementary best route becomes the incumbent
+      status = Status::error;
+      message = "internal: the best route of a pass is elementary but not the incumbent";
+      break;
+    }
+    for (std::size_t k = 0; k < (o.dssr_add == Add::all ? rep.size() : 1); ++k) crit.add(rep[k]);
+    log(opt.log_level, LogLevel::info,
+        "dp: pass " + std::to_string(iterations) + " bound " + std::to_string(pass_bound) + ", critical " +
+            std::to_string(crit.count));
+  }
+  if (bound == dp::kNone) status = Status::infeasible;
+
+  res.stats["labels_created"] = static_cast<double>(created);
+  res.stats["labels_dominated"] = static_cast<double>(dominated);
+  res.stats["labels_pruned"] = static_cast<double>(pruned);
+  res.stats["labels_extended"] = static_cast<double>(nodes);
+  res.stats["labels_peak"] = static_cast<double>(peak);
+  res.stats["dssr_iterations"] = iterations;
+  res.stats["critical_set_size"] = crit.count;
+  res.stats["time_s"] = clock.elapsed_s();
+  if (status == Status::infeasible && !inc.has)
+    return [&] {
+      Result r = no_schedule(name(), Status::infeasible, "no route from the start reaches the end within the interval");
+      r.stats = std::move(res.stats);
+      return r;
+    }();
+  res.status = status;
+  res.message = message;
+  if (status == Status::error) return res;
+  if (inc.has) {
+    res.schedule = inc.schedule;
+    res.objective = evaluate_objectives(p, res.schedule);
+    res.trajectory.emplace_back(clock.elapsed_s(), inc.value);
+  }
+  res.bound = status == Status::optimal ? inc.value : std::max(bound, inc.has ? inc.value : bound);
+  res.bound_objective = obj;
+  return res;
+}
+
+}  // namespace
+
+std::unique_ptr<Solver> make_dp(const Collaborators& c) { return std::make_unique<DpSolver>(c); }
+
+}  // namespace exsched

@@ -1,0 +1,121 @@
+#pragma once
+// The parts of the `dp` backend (docs/dp.md): the instance the labeling works
+// on (instance.cpp), the backward completion bound (completion_bound.cpp) and
+// one forward labeling pass of the DSSR loop (labeling.cpp).
+//
+// Nothing here assumes the triangle inequality: effective windows, the
+// completion bound and the dominance rule hold for any travel matrix and for
+// shortcut traversals (a duration below the travel between the two ends).
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "exsched/problem/problem.hpp"
+#include "exsched/problem/schedule.hpp"
+#include "exsched/solvers/solver.hpp"
+
+namespace exsched::dp {
+
+inline constexpr double kEps = 1e-9;
+inline constexpr double kNone = -std::numeric_limits<double>::infinity();
+
+/// The visits some route can hold, with what the labeling needs of them.
+/// A "resource" is what elementarity is about: a visit outside any mutex
+/// group, or a whole mutex group (at most one of its visits, each once).
+struct Instance {
+  const Problem* p = nullptr;
+  int n = 0;                          // kept visits
+  std::vector<int> visit;             // kept visit -> index in p->visits
+  std::vector<double> open, e, l;     // window open; effective earliest / latest start
+  std::vector<double> reward, duration;
+  std::vector<int> resource;          // kept visit -> resource
+  int resources = 0;
+  std::vector<double> res_cap;        // per resource: its largest positive reward (0 if none)
+  double cap_total = 0.0;             // sum of res_cap: no elementary route collects more
+  std::vector<double> sep;            // n x n: duration_i + travel(to_i, from_j)
+  std::vector<double> first_arrival;  // t_begin + travel(start, from_j)
+  std::vector<double> to_end;         // duration_i + travel(to_i, end)
+  double t_begin = 0.0, t_end = 0.0;
+  bool direct = false;                // the empty route (start -> end) fits the interval
+  std::vector<std::vector<int>> succ, pred;  // pairs i -> j that some start of i allows
+  std::vector<char> zero_cycle;       // kept visit on a cycle of zero-time steps
+
+  double s(int i, int j) const { return sep[static_cast<std::size_t>(i * n + j)]; }
+};
+
+/// Effective windows (label setting over every path of visits, forward and
+/// backward), the visits that fit, resources and the zero-time cycles.
+/// Precondition: one robot, constant rewards, a finite interval.
+Instance prepare(const Problem& p);
+
+/// Upper bound on r_w plus everything collectable after w when w starts at
+/// s: the backward labeling of the relaxation without any elementarity (a
+/// front of (latest start, reward to go) per visit), rewards clamped at
+/// cap_total. kNone: no route through w started at s reaches the end.
+class CompletionBound {
+ public:
+  /// complete() false: the pass was cut short (time or label budget); then
+  /// at() knows only the effective windows.
+  double at(int w, double s) const;
+  bool complete() const { return complete_; }
+  long long labels() const { return labels_; }
+
+ private:
+  friend CompletionBound backward_bound(const Instance& in, const Deadline& clock, long long label_limit);
+  friend CompletionBound window_bound(const Instance& in);
+  const Instance* in_ = nullptr;
+  bool complete_ = false;
+  long long labels_ = 0;
+  std::vector<std::vector<std::pair<double, double>>> front_;  // per visit: (L descending, R ascending)
+};
+
+CompletionBound backward_bound(const Instance& in, const Deadline& clock, long long label_limit);
+/// The bound without the backward pass (option completion-bound=false).
+CompletionBound window_bound(const Instance& in);
+
+/// The best schedule so far and its reward.
+struct Incumbent {
+  bool has = false;
+  double value = kNone;
+  Schedule schedule;
+};
+
+/// Potentials at or below this cannot improve the incumbent (kNone without one).
+double prune_threshold(const Incumbent& inc, double relative_gap);
+
+/// The critical set of a pass: resource -> bit, or -1 when not critical.
+struct Critical {
+  std::vector<int> bit;
+  int count = 0;
+  void add(int resource) {
+    if (bit[static_cast<std::size_t>(resource)] < 0) bit[static_cast<std::size_t>(resource)] = count++;
+  }
+};
+
+enum class PassEnd { done, time_limit, label_limit, node_limit };
+
+struct PassLimits {
+  const Deadline* clock = nullptr;
+  long long label_limit = 0;  // labels stored at once in the pass
+  long long node_limit = -1;  // labels extended, over all passes (-1: none)
+  long long* nodes = nullptr; // labels extended so far (updated)
+};
+
+struct PassResult {
+  PassEnd end = PassEnd::done;
+  double best_relaxed = kNone;   // the best route of the relaxation that was not pruned
+  std::vector<int> best_route;   // its kept visits, in order
+  long long created = 0, dominated = 0, pruned = 0, peak = 0;
+};
+
+/// One exact labeling pass of the relaxation in which only the critical
+/// resources are elementary. Elementary complete routes better than the
+/// incumbent replace it on the way. `relative_gap` widens the pruning.
+PassResult label_pass(const Instance& in, const CompletionBound& cb, const Critical& crit, Incumbent& inc,
+                      double relative_gap, const PassLimits& lim);
+
+/// Resources used more than once on a route of kept visits, most used first
+/// (then by index).
+std::vector<int> repeated_resources(const Instance& in, const std::vector<int>& route);
+
+}  // namespace exsched::dp
