@@ -25,6 +25,7 @@ add_subdirectory(sim)
 add_subdirectory(bench)
 add_subdirectory(mip)
 add_subdirectory(orienteering)
+add_subdirectory(dp)
 
 # exsched_mip_bench (bench/mip/): its own options. One small office run (mip
 # and glpk: CBC leaks under LeakSanitizer, and the bench has no suppressions) with
