@@ -23,6 +23,7 @@ namespace exsched {
 namespace {
 
 enum class Add { all, one };
+enum class Scope { route, cycle };
 
 struct DpOptions {
   std::string primal_start = "ils";
@@ -30,6 +31,8 @@ struct DpOptions {
   long long primal_start_idle = 20;
   long long label_limit = 4000000;
   Add dssr_add = Add::all;
+  Scope dssr_memory = Scope::route;
+  int ng_size = 0;
   bool completion_bound = true;
 };
 
@@ -82,6 +85,13 @@ class DpSolver final : public Backend<DpOptions> {
         .choice("dssr-add", &O::dssr_add, {{"all", Add::all}, {"one", Add::one}},
                 "resources (visits, or mutex groups) a pass's best route repeats that become critical: all of "
                 "them, or the most repeated one")
+        .choice("dssr-memory", &O::dssr_memory, {{"route", Scope::route}, {"cycle", Scope::cycle}},
+                "where a repeated resource is remembered from the next pass on: route (it becomes critical, "
+                "elementary on the whole route: classic DSSR) or cycle (only at the visits of the repeating cycle, "
+                "as in dynamic ng-routes)")
+        .number("ng-size", &O::ng_size, 0, 1000,
+                "every visit remembers the resources of this many nearest visits from the first pass on (ng-route "
+                "memory; 0: none, the first pass is the plain relaxation)")
         .flag("completion-bound", &O::completion_bound,
               "prune with the backward bound on the reward still collectable from a visit at a start time "
               "(false: only the effective windows and the sum of the unused rewards)");
@@ -136,12 +146,13 @@ Result DpSolver::do_solve(const Problem& p, const SolveOptions& opt, const DpOpt
   if (inc.has) bound = std::max(bound, inc.value);
   res.stats["initial_bound"] = bound;
 
-  dp::Critical crit;
-  crit.bit.assign(static_cast<std::size_t>(in.resources), -1);
-  for (int w = 0; w < in.n; ++w)
-    if (in.zero_cycle[static_cast<std::size_t>(w)]) crit.add(in.resource[static_cast<std::size_t>(w)]);
-  res.stats["zero_cycle_critical"] = crit.count;
-
+  dp::Memory mem = dp::initial_memory(in, o.ng_size);
+  int zero = 0;
+  for (int w = 0; w < in.n; ++w) zero += in.zero_cycle[static_cast<std::size_t>(w)];
+  res.stats["zero_cycle_visits"] = zero;
+  std::vector<char> added(static_cast<std::size_t>(in.resources), 0);
+  int critical = 0;  // resources DSSR has added to the memory
+  long long memberships = 0;
   long long nodes = 0, created = 0, dominated = 0, pruned = 0, peak = 0;
   int iterations = 0;
   Status status = Status::error;
@@ -152,7 +163,7 @@ Result DpSolver::do_solve(const Problem& p, const SolveOptions& opt, const DpOpt
       status = Status::time_limit;
       break;
     }
-    const dp::PassResult pr = dp::label_pass(in, cb, crit, inc, opt.relative_gap, lim);
+    const dp::PassResult pr = dp::label_pass(in, cb, mem, inc, opt.relative_gap, lim);
     created += pr.created, dominated += pr.dominated, pruned += pr.pruned, peak = std::max(peak, pr.peak);
     if (pr.end != dp::PassEnd::done) {
       status = pr.end == dp::PassEnd::time_limit ? Status::time_limit : Status::node_limit;
@@ -177,10 +188,25 @@ Result DpSolver::do_solve(const Problem& p, const SolveOptions& opt, const DpOpt
       message = "internal: the best route of a pass is elementary but not the incumbent";
       break;
     }
-    for (std::size_t k = 0; k < (o.dssr_add == Add::all ? rep.size() : 1); ++k) crit.add(rep[k]);
+    const std::vector<int>& route = pr.best_route;
+    for (std::size_t k = 0; k < (o.dssr_add == Add::all ? rep.size() : 1); ++k) {
+      const int r = rep[k];
+      if (!added[static_cast<std::size_t>(r)]) added[static_cast<std::size_t>(r)] = 1, ++critical;
+      if (o.dssr_memory == Scope::route) {
+        memberships += mem.add_everywhere(r);
+        continue;
+      }
+      // Remembered between consecutive uses of r: the next pass refuses this cycle.
+      int last = -1;
+      for (int q = 0; q < static_cast<int>(route.size()); ++q) {
+        if (in.resource[static_cast<std::size_t>(route[static_cast<std::size_t>(q)])] != r) continue;
+        for (int m = last + 1; last >= 0 && m < q; ++m) memberships += mem.add(route[static_cast<std::size_t>(m)], r) ? 1 : 0;
+        last = q;
+      }
+    }
     log(opt.log_level, LogLevel::info,
-        "dp: pass " + std::to_string(iterations) + " bound " + std::to_string(pass_bound) + ", critical " +
-            std::to_string(crit.count));
+        "dp: pass " + std::to_string(iterations) + " bound " + std::to_string(pass_bound) + ", resources added " +
+            std::to_string(critical));
   }
   if (bound == dp::kNone) status = Status::infeasible;
 
@@ -190,7 +216,8 @@ Result DpSolver::do_solve(const Problem& p, const SolveOptions& opt, const DpOpt
   res.stats["labels_extended"] = static_cast<double>(nodes);
   res.stats["labels_peak"] = static_cast<double>(peak);
   res.stats["dssr_iterations"] = iterations;
-  res.stats["critical_set_size"] = crit.count;
+  res.stats["critical_set_size"] = critical;
+  res.stats["memory_added"] = static_cast<double>(memberships);
   res.stats["time_s"] = clock.elapsed_s();
   if (status == Status::infeasible && !inc.has)
     return [&] {

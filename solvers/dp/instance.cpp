@@ -147,6 +147,25 @@ std::vector<int> repeated_resources(const Instance& in, const std::vector<int>& 
   return out;
 }
 
+Memory initial_memory(const Instance& in, int ng_size) {
+  Memory m;
+  m.n = in.n;
+  m.words = static_cast<std::size_t>((in.resources + 63) / 64);
+  m.mask.assign(static_cast<std::size_t>(in.n) * m.words, 0);
+  std::vector<std::pair<double, int>> near;
+  for (int v = 0; v < in.n && ng_size > 0; ++v) {
+    near.clear();
+    for (int u = 0; u < in.n; ++u)
+      if (u != v) near.emplace_back(std::min(in.s(u, v), in.s(v, u)), u);
+    const std::size_t k = std::min(near.size(), static_cast<std::size_t>(ng_size));
+    std::partial_sort(near.begin(), near.begin() + static_cast<std::ptrdiff_t>(k), near.end());
+    for (std::size_t q = 0; q < k; ++q) m.add(v, in.resource[static_cast<std::size_t>(near[q].second)]);
+  }
+  for (int v = 0; v < in.n; ++v)
+    if (in.zero_cycle[static_cast<std::size_t>(v)]) m.add_everywhere(in.resource[static_cast<std::size_t>(v)]);
+  return m;
+}
+
 double prune_threshold(const Incumbent& inc, double relative_gap) {
   if (!inc.has) return kNone;
   const double a = std::abs(inc.value);

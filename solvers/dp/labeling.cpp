@@ -23,7 +23,7 @@ struct Label {
   double t;          // free at the last visit's far end
   double start;      // start of the last visit
   double r;          // reward so far
-  double capused;    // sum of res_cap over the critical resources used
+  double capused;    // sum of res_cap over the resources in its set
   double potential;  // r plus the completion bound when created
   int visit;
   int parent;        // label index, -1: from the start
@@ -42,10 +42,10 @@ struct Item {
 
 class Pass {
  public:
-  Pass(const Instance& in, const CompletionBound& cb, const Critical& crit, Incumbent& inc, double gap,
+  Pass(const Instance& in, const CompletionBound& cb, const Memory& mem, Incumbent& inc, double gap,
        const PassLimits& lim)
-      : in_(in), cb_(cb), crit_(crit), inc_(inc), gap_(gap), lim_(lim),
-        words_(static_cast<std::size_t>((crit.count + 63) / 64)), settled_(static_cast<std::size_t>(in.n)) {}
+      : in_(in), cb_(cb), mem_(mem), inc_(inc), gap_(gap), lim_(lim),
+        words_(mem.words), settled_(static_cast<std::size_t>(in.n)) {}
 
   PassResult run() {
     threshold_ = prune_threshold(inc_, gap_);
@@ -108,8 +108,7 @@ class Pass {
   bool extend(int parent, double arrive, double r, double capused, const std::uint64_t* pb, int w) {
     const auto uw = static_cast<std::size_t>(w);
     const int res = in_.resource[uw];
-    const int bit = crit_.bit[static_cast<std::size_t>(res)];
-    if (bit >= 0 && ((pb[static_cast<std::size_t>(bit) / 64] >> (bit % 64)) & 1u)) return true;
+    if ((pb[static_cast<std::size_t>(res) / 64] >> (res % 64)) & 1u) return true;  // remembered: no repeat
     const double start = std::max(arrive, in_.open[uw]);
     if (start > in_.l[uw] + kEps) return true;
     const double g = cb_.at(w, start);
@@ -120,13 +119,16 @@ class Pass {
       ++res_.pruned;
       return true;
     }
+    // The new set: what w remembers of the parent's, and w's own resource.
     std::vector<std::uint64_t>& nb = scratch_;
-    nb.assign(pb, pb + words_);
-    double cap = capused;
-    if (bit >= 0) {
-      nb[static_cast<std::size_t>(bit) / 64] |= std::uint64_t{1} << (bit % 64);
-      cap += in_.res_cap[static_cast<std::size_t>(res)];
-    }
+    nb.resize(words_);
+    const std::uint64_t* m = mem_.at(w);
+    for (std::size_t q = 0; q < words_; ++q) nb[q] = pb[q] & m[q];
+    nb[static_cast<std::size_t>(res) / 64] |= std::uint64_t{1} << (res % 64);
+    double cap = 0.0;
+    for (std::size_t q = 0; q < words_; ++q)
+      for (std::uint64_t x = nb[q]; x; x &= x - 1)
+        cap += in_.res_cap[q * 64 + static_cast<std::size_t>(__builtin_ctzll(x))];
     const Label x{start + in_.duration[uw], start, r + in_.reward[uw], cap, potential, w, parent,
                   static_cast<int>(settled_[uw].size())};
     if (dominated(x, nb.data(), settled_[uw], 0)) {
@@ -191,7 +193,7 @@ class Pass {
 
   const Instance& in_;
   const CompletionBound& cb_;
-  const Critical& crit_;
+  const Memory& mem_;
   Incumbent& inc_;
   double gap_;
   PassLimits lim_;
@@ -209,9 +211,9 @@ class Pass {
 
 }  // namespace
 
-PassResult label_pass(const Instance& in, const CompletionBound& cb, const Critical& crit, Incumbent& inc,
+PassResult label_pass(const Instance& in, const CompletionBound& cb, const Memory& mem, Incumbent& inc,
                       double relative_gap, const PassLimits& lim) {
-  return Pass(in, cb, crit, inc, relative_gap, lim).run();
+  return Pass(in, cb, mem, inc, relative_gap, lim).run();
 }
 
 }  // namespace exsched::dp

@@ -83,14 +83,38 @@ struct Incumbent {
 /// Potentials at or below this cannot improve the incumbent (kNone without one).
 double prune_threshold(const Incumbent& inc, double relative_gap);
 
-/// The critical set of a pass: resource -> bit, or -1 when not critical.
-struct Critical {
-  std::vector<int> bit;
-  int count = 0;
-  void add(int resource) {
-    if (bit[static_cast<std::size_t>(resource)] < 0) bit[static_cast<std::size_t>(resource)] = count++;
+/// What a label remembers (ng-route memory, docs/dp.md): per kept visit, the
+/// resources a label at that visit keeps in its bitset. Extending a label
+/// with set S to visit w gives (S & mask(w)) | {resource(w)}, and w is
+/// refused when resource(w) is in S. A resource in every mask is "critical"
+/// in the DSSR sense: elementary on the whole route.
+struct Memory {
+  std::size_t words = 0;
+  int n = 0;
+  std::vector<std::uint64_t> mask;  // n x words
+
+  const std::uint64_t* at(int v) const { return mask.data() + static_cast<std::size_t>(v) * words; }
+  bool has(int v, int r) const {
+    return (at(v)[static_cast<std::size_t>(r) / 64] >> (r % 64)) & 1u;
+  }
+  /// True when r was not remembered at v before.
+  bool add(int v, int r) {
+    if (has(v, r)) return false;
+    mask[static_cast<std::size_t>(v) * words + static_cast<std::size_t>(r) / 64] |= std::uint64_t{1} << (r % 64);
+    return true;
+  }
+  /// Adds r at every visit (r becomes critical); the number of visits it was new at.
+  int add_everywhere(int r) {
+    int k = 0;
+    for (int v = 0; v < n; ++v) k += add(v, r) ? 1 : 0;
+    return k;
   }
 };
+
+/// The first memory: each visit remembers the resources of its `ng_size`
+/// nearest visits (by the steps between them, either way; 0: none), and the
+/// resources on cycles of zero-time steps are critical.
+Memory initial_memory(const Instance& in, int ng_size);
 
 enum class PassEnd { done, time_limit, label_limit, node_limit };
 
@@ -108,10 +132,9 @@ struct PassResult {
   long long created = 0, dominated = 0, pruned = 0, peak = 0;
 };
 
-/// One exact labeling pass of the relaxation in which only the critical
-/// resources are elementary. Elementary complete routes better than the
+/// One exact labeling pass of the relaxation that `mem` defines. Elementary complete routes better than the
 /// incumbent replace it on the way. `relative_gap` widens the pruning.
-PassResult label_pass(const Instance& in, const CompletionBound& cb, const Critical& crit, Incumbent& inc,
+PassResult label_pass(const Instance& in, const CompletionBound& cb, const Memory& mem, Incumbent& inc,
                       double relative_gap, const PassLimits& lim);
 
 /// Resources used more than once on a route of kept visits, most used first

@@ -76,7 +76,7 @@ TEST(Dp, EqualsBruteForceWithoutTheTriangleInequality) {
     expect_valid(p, r);
     EXPECT_NEAR(r.objective.at(0), oracle, 1e-6);
     expect_bounds_at_least(r, oracle);
-    zero_cycles += r.stats.at("zero_cycle_critical") > 0;
+    zero_cycles += r.stats.at("zero_cycle_visits") > 0;
   }
   EXPECT_GE(zero_cycles, 5) << "some gaps must have cycles of zero-time steps";
 }
@@ -90,6 +90,9 @@ TEST(Dp, EveryOptionKeepsTheOptimum) {
       {{"primal-start", "none"}},
       {{"primal-start", "none"}, {"completion-bound", "false"}, {"dssr-add", "one"}},
       {{"primal-start", "sails"}},
+      {{"dssr-memory", "cycle"}, {"primal-start", "none"}},
+      {{"ng-size", "3"}, {"primal-start", "none"}},
+      {{"ng-size", "2"}, {"dssr-memory", "cycle"}, {"dssr-add", "one"}, {"primal-start", "none"}},
   };
   for (int k = 0; k < 60; ++k) {
     const Problem p = k % 2 == 0 ? random_gap(80'000 + static_cast<std::uint64_t>(k), shape_of(k))
