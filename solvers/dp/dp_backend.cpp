@@ -79,7 +79,7 @@ class DpSolver final : public Backend<DpOptions> {
                 "seconds at most for the primal start (also capped at 5% of the limit)")
         .number("primal-start-idle", &O::primal_start_idle, 1, 1e9,
                 "the primal start stops after this many iterations without a better solution")
-        .number("label-limit", &O::label_limit, 1, 1e10,
+        .number("label-limit", &O::label_limit, 1, 1e9,
                 "labels stored at once in one labeling pass (memory: about 60 bytes each); reaching it ends the "
                 "solve with status node_limit, the incumbent and the bound of the last finished pass")
         .choice("dssr-add", &O::dssr_add, {{"all", Add::all}, {"one", Add::one}},
