@@ -25,4 +25,5 @@ add_subdirectory(sim)
 add_subdirectory(bench)
 add_subdirectory(mip)
 add_subdirectory(orienteering)
+add_subdirectory(dp)
 
