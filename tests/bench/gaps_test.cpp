@@ -126,8 +126,11 @@ TEST(BenchGaps, WarmupSolvesRunInTheChildAndChangeTheJobId) {
     "instances": [{"generator": "office-gaps", "seeds": [1]}], "backends": ["hill-climb"], "time_limit_s": 1})";
   std::string warm = cold;
   warm.replace(warm.find("\"time_limit_s\""), 0, "\"warmup\": 2, ");
-  const auto a = runner::expand(runner::parse_suite(nlohmann::json::parse(cold), "a.json"), context(tmp));
-  const auto b = runner::expand(runner::parse_suite(nlohmann::json::parse(warm), "b.json"), context(tmp));
+  // The jobs point into their suites: the suites outlive them.
+  const runner::Suite sa = runner::parse_suite(nlohmann::json::parse(cold), "a.json");
+  const runner::Suite sb = runner::parse_suite(nlohmann::json::parse(warm), "b.json");
+  const auto a = runner::expand(sa, context(tmp));
+  const auto b = runner::expand(sb, context(tmp));
   ASSERT_EQ(a.size(), b.size());
   EXPECT_NE(a[0].id, b[0].id);
   EXPECT_EQ(b[0].backend->warmup, 2);

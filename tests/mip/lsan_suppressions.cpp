@@ -1,4 +1,4 @@
-// LeakSanitizer suppressions for the mip tests, compiled into them (LSan
+// LeakSanitizer suppressions for the tests that run CBC, compiled into them (LSan
 // calls this hook when it is built with -fsanitize=address; otherwise it is
 // unused). CBC 2.10.8, through its C interface, leaks the row cuts it clones
 // during a solve; nothing of ours is suppressed.

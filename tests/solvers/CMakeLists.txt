@@ -9,4 +9,6 @@ exsched_add_test(solvers_tests
   ${CMAKE_CURRENT_SOURCE_DIR}/backends_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/options_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/contract_test.cpp
+  # the contract test runs cbc: CBC's own leaks are silenced in the sanitizer build
+  ${CMAKE_SOURCE_DIR}/tests/mip/lsan_suppressions.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/optw_files_test.cpp)
