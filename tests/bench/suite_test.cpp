@@ -151,12 +151,12 @@ TEST(BenchSuite, JobIdDependsOnInstanceBackendOptionsSeedAndLimits) {
 
 TEST(BenchSuite, KnownValuesCsv) {
   Scratch tmp;
-  write_text(tmp / "k.csv", "instance,set,value,proven\nc101,solomon,320,yes\nr104,solomon,303,no\n");
+  write_text(tmp / "k.csv", "instance,set,value,proven\nc101,solomon,320,yes\nx104,solomon,303,no\n");
   const auto k = runner::read_known((tmp / "k.csv").string());
   ASSERT_EQ(k.size(), 2u);
   EXPECT_EQ(k.at("c101").value, 320.0);
   EXPECT_TRUE(k.at("c101").proven);
-  EXPECT_FALSE(k.at("r104").proven);
+  EXPECT_FALSE(k.at("x104").proven);  // a made-up name: the real r104 is proven
   write_text(tmp / "bad.csv", "instance,value\nc101,lots\n");
   EXPECT_THROW(runner::read_known((tmp / "bad.csv").string()), InputError);
 }
