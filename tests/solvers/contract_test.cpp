@@ -196,10 +196,8 @@ TEST_P(Contract, TimeLimitIsHonouredOnALargeInstance) {
   SolveOptions o;
   o.time_limit_s = 0.5;
   const Result r = make_solver(GetParam())->solve(p, o);
-  if (GetParam() == "cbc" && r.wall_time_s > 2.0 * o.time_limit_s + 1.0)
-    GTEST_SKIP() << "known defect, not excused: CBC 2.10 ignores its time limit inside its root solve on this "
-                    "instance (measured 15.6 to 20.5 s at 0.5 s); here it took "
-                 << r.wall_time_s << " s";
+  // (CBC needs its deadline handlers here: on its own it took 15.6 to 20.5 s
+  // in its root LP on this instance.)
   EXPECT_LE(r.wall_time_s, 2.0 * o.time_limit_s + 1.0) << GetParam();
   if (has_schedule(r)) {
     EXPECT_TRUE(check(p, r.schedule).valid());

@@ -1,6 +1,20 @@
-// CBC on our models through its C interface (the `cbc` backend): single-threaded,
-// silent, our time limit, node limit and relative gap, our incumbent as cutoff.
-#include <Cbc_C_Interface.h>
+// CBC on our models through its C++ API (the `cbc` backend): CbcMain1, as
+// the cbc program and the C interface run it, single-threaded and silent,
+// with our time limit, node limit and relative gap, our incumbent as cutoff.
+//
+// The time limit is enforced by two event handlers on one wall-clock
+// deadline, not by CBC's own `seconds` alone: CBC 2.10 checks its limit only
+// between nodes, so a root LP or a root cut loop on a large model ran many
+// times over it (15 to 20 s at 0.5 s on a 150-visit time-flow model). The
+// Clp handler stops a simplex run after the iteration in which the deadline
+// passes; the Cbc handler stops the search at its next event.
+#include <CbcEventHandler.hpp>
+#include <CbcModel.hpp>
+#include <CbcSolver.hpp>
+#include <ClpEventHandler.hpp>
+#include <ClpSimplex.hpp>
+#include <CoinPackedMatrix.hpp>
+#include <OsiClpSolverInterface.hpp>
 
 #include <algorithm>
 #include <cfloat>
@@ -8,19 +22,80 @@
 #include <cmath>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "exsched/mip/reference.hpp"
 
 namespace exsched::mip {
 
 namespace {
-struct ModelDeleter {
-  void operator()(Cbc_Model* m) const { Cbc_deleteModel(m); }
-};
+
+using SteadyClock = std::chrono::steady_clock;
+
 double coin(double v) { return std::isfinite(v) ? v : (v > 0 ? DBL_MAX : -DBL_MAX); }
+
+/// One deadline shared by the handlers and their clones (CBC clones its
+/// solver and handlers freely); `fired` says a handler stopped something.
+struct Watch {
+  SteadyClock::time_point end = SteadyClock::time_point::max();
+  bool fired = false;
+  bool passed() {
+    if (SteadyClock::now() < end) return false;
+    fired = true;
+    return true;
+  }
+};
+
+class ClpDeadline final : public ClpEventHandler {
+ public:
+  explicit ClpDeadline(Watch* w) : watch_(w) {}
+  ClpDeadline(const ClpDeadline& o) = default;
+  ClpDeadline& operator=(const ClpDeadline&) = delete;
+  ~ClpDeadline() override = default;
+  // Any value other than -1 stops the simplex (Clp's status 5: "stopped by event handler").
+  int event(Event e) override { return e == endOfIteration && watch_->passed() ? 5 : -1; }
+  ClpEventHandler* clone() const override { return new ClpDeadline(*this); }
+
+ private:
+  Watch* watch_;
+};
+
+class CbcDeadline final : public CbcEventHandler {
+ public:
+  explicit CbcDeadline(Watch* w) : watch_(w) {}
+  CbcDeadline(const CbcDeadline& o) = default;
+  CbcDeadline& operator=(const CbcDeadline&) = delete;
+  ~CbcDeadline() override = default;
+  CbcAction event(CbcEvent e) override {
+    // Solution events are left alone: an action there would reject the solution.
+    switch (e) {
+      case node:
+      case treeStatus:
+      case afterHeuristic:
+      case heuristicPass:
+      case generatedCuts:
+        return watch_->passed() ? stop : noAction;
+      default:
+        return noAction;
+    }
+  }
+  CbcEventHandler* clone() const override { return new CbcDeadline(*this); }
+
+ private:
+  Watch* watch_;
+};
+
+// CbcMain1 calls its callback at fixed points without checking it for null.
+int no_callback(CbcModel*, int) { return 0; }
+
 }  // namespace
 
 MipResult cbc_solve_mip(const MipModel& model, const ReferenceOptions& options) {
+  const auto t0 = SteadyClock::now();
+  Watch watch;
+  if (std::isfinite(options.time_limit_s))
+    watch.end = t0 + std::chrono::duration_cast<SteadyClock::duration>(
+                         std::chrono::duration<double>(std::max(options.time_limit_s, 0.0)));
   MipResult r;
   const LpModel& lp = model.lp;
   const int n = lp.num_cols(), m = lp.num_rows();
@@ -30,6 +105,8 @@ MipResult cbc_solve_mip(const MipModel& model, const ReferenceOptions& options) 
   std::vector<CoinBigIndex> cstart(start.begin(), start.end());
   std::vector<int> index;
   std::vector<double> value;
+  index.reserve(entries.size());
+  value.reserve(entries.size());
   for (const Entry& e : entries) {
     index.push_back(e.index);
     value.push_back(e.value);
@@ -53,97 +130,113 @@ MipResult cbc_solve_mip(const MipModel& model, const ReferenceOptions& options) 
     for (std::size_t j = 1; j < cstart.size(); ++j) ++cstart[j];
   }
   const int rows = static_cast<int>(rlb.size());
-  std::unique_ptr<Cbc_Model, ModelDeleter> cbc(Cbc_newModel());
-  Cbc_Model* c = cbc.get();
-  Cbc_loadProblem(c, n, rows, cstart.data(), index.data(), value.data(), clb.data(), cub.data(),
-                  obj.data(), rlb.data(), rub.data());
+
+  OsiClpSolverInterface solver;
+  solver.messageHandler()->setLogLevel(0);
+  solver.getModelPtr()->messageHandler()->setLogLevel(0);
+  solver.loadProblem(n, rows, cstart.data(), index.data(), value.data(), clb.data(), cub.data(), obj.data(),
+                     rlb.data(), rub.data());
   for (int j = 0; j < n; ++j)
-    if (model.integer[static_cast<std::size_t>(j)]) Cbc_setInteger(c, j);
-  Cbc_setObjSense(c, 1.0);
-  Cbc_setLogLevel(c, 0);
-  // CBC's default is no threads; "threads 1" would start one worker thread
-  // beside the main one (its threaded tree search), so it is left at 0.
-  Cbc_setParameter(c, "threads", "0");
-  // Our limits are wall clock; CBC's default clock is CPU time, which on a
-  // loaded machine lets it run many times over the limit.
-  Cbc_setParameter(c, "timeMode", "elapsed");
-  Cbc_setAllowableFractionGap(c, options.relative_gap);
-  if (std::isfinite(options.time_limit_s)) Cbc_setMaximumSeconds(c, std::max(options.time_limit_s, 0.01));
-  if (options.node_limit >= 0) Cbc_setMaximumNodes(c, static_cast<int>(std::min<std::int64_t>(options.node_limit, 2000000000)));
+    if (model.integer[static_cast<std::size_t>(j)]) solver.setInteger(j);
+  solver.setObjSense(1.0);
+  const ClpDeadline clp_deadline(&watch);
+  solver.getModelPtr()->passInEventHandler(&clp_deadline);
+
+  CbcModel cbc(solver);  // copies the solver, its event handler with it
+  const CbcDeadline cbc_deadline(&watch);
+  cbc.passInEventHandler(&cbc_deadline);
+  cbc.messageHandler()->setLogLevel(0);
+  CbcSolverUsefulData data;
+  data.noPrinting_ = true;
+  CbcMain0(cbc, data);
+
   // CBC 2.10.8 crashes (in its preprocessing, under a short time limit)
   // when given a MIP start, so the start only sets the cutoff: CBC searches
   // for solutions no worse than it, and when it finds none the start is
   // optimal (reported below; the caller keeps the start as the incumbent).
   const double off = lp.offset();
   double start_obj = kInf;
+  std::vector<std::string> args = {"exsched", "-log", "0", "-threads", "0", "-timeMode", "elapsed"};
+  // CBC's default is no threads; "threads 1" would start one worker thread
+  // beside the main one (its threaded tree search), so it is left at 0.
+  // Our limits are wall clock; CBC's default clock is CPU time.
+  auto arg = [&](const char* key, double v) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    args.emplace_back(key);
+    args.emplace_back(buf);
+  };
+  arg("-ratioGap", options.relative_gap);
+  if (std::isfinite(options.time_limit_s)) {
+    const double left = std::chrono::duration<double>(watch.end - SteadyClock::now()).count();
+    arg("-sec", std::max(left, 0.01));
+  }
+  if (options.node_limit >= 0) arg("-maxNodes", static_cast<double>(std::min<std::int64_t>(options.node_limit, 2000000000)));
   if (options.incumbent) {
     start_obj = lp.objective(*options.incumbent);
-    Cbc_setCutoff(c, start_obj - off + 1e-7 * std::max(1.0, std::abs(start_obj)));
+    arg("-cutoff", start_obj - off + 1e-7 * std::max(1.0, std::abs(start_obj)));
   }
-  const auto t0 = std::chrono::steady_clock::now();
-  const int ret = Cbc_solve(c);
-  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  // CBC 2.10 reports "proven infeasible" (status 0/1, no limit flag) when
-  // its clock runs out inside the root LP. A claim of infeasibility made
-  // at the time limit is therefore not trusted: it is a time_limit with
-  // no bound. (Seen on optw/cordeau/pr10 at 1 s.)
-  const bool out_of_time = std::isfinite(options.time_limit_s) && elapsed >= 0.95 * options.time_limit_s;
-  const bool claims_infeasible = Cbc_isProvenInfeasible(c) || (Cbc_isProvenOptimal(c) && !Cbc_bestSolution(c));
-  if (claims_infeasible && out_of_time && model.num_integer() > 0) {
-    r.nodes = Cbc_getNodeCount(c);
-    r.lp_iterations = Cbc_getIterationCount(c);
-    r.status = MipStatus::time_limit;
-    r.bound = lp.box_bound();
-    if (options.incumbent) {
-      r.x = *options.incumbent;
-      r.has_solution = true;
-      r.objective = start_obj;
-    }
-    return r;
-  }
-  r.nodes = Cbc_getNodeCount(c);
-  r.lp_iterations = Cbc_getIterationCount(c);
-  const double* sol = Cbc_bestSolution(c);
+  args.emplace_back("-solve");
+  args.emplace_back("-quit");
+  std::vector<const char*> argv;
+  for (const std::string& a : args) argv.push_back(a.c_str());
+  const int ret = CbcMain1(static_cast<int>(argv.size()), argv.data(), cbc, no_callback, data);
+  const double elapsed = std::chrono::duration<double>(SteadyClock::now() - t0).count();
+  r.nodes = cbc.getNodeCount();
+  r.lp_iterations = cbc.getIterationCount();
+
+  // Stopped by the deadline or by CBC's own clock: CBC's "proven" claims
+  // cannot be trusted then (an LP stopped by the handler may look
+  // infeasible to it; CBC 2.10 also reports "proven infeasible" when its
+  // clock runs out inside the root LP, seen on optw/cordeau/pr10 at 1 s).
+  const bool out_of_time =
+      watch.fired || (std::isfinite(options.time_limit_s) && elapsed >= 0.95 * options.time_limit_s &&
+                      !cbc.isProvenOptimal());
+  const double* sol = cbc.bestSolution();
   // Without integer columns CBC only solves the LP: its solution is the column solution.
-  if (!sol && model.num_integer() == 0 && Cbc_isProvenOptimal(c)) sol = Cbc_getColSolution(c);
-  if (sol && !Cbc_isProvenInfeasible(c)) {
+  if (!sol && model.num_integer() == 0 && cbc.isProvenOptimal() && !watch.fired) sol = cbc.solver()->getColSolution();
+  if (sol && !(cbc.isProvenInfeasible() && !out_of_time)) {
     r.x.assign(sol, sol + n);
     r.has_solution = true;
     r.objective = lp.objective(r.x);
   }
-  // Stopped by a limit with nothing better than the start: the start stands.
-  if (options.incumbent && (!r.has_solution || r.objective > start_obj) && !Cbc_isProvenOptimal(c) &&
-      !Cbc_isProvenInfeasible(c)) {
+  // Stopped with nothing better than the start: the start stands.
+  const bool proven_optimal = cbc.isProvenOptimal() && !out_of_time;
+  const bool proven_infeasible = (cbc.isProvenInfeasible() || (cbc.isProvenOptimal() && !r.has_solution)) &&
+                                 !out_of_time && !cbc.isSecondsLimitReached();
+  if (options.incumbent && (!r.has_solution || r.objective > start_obj) && !proven_optimal && !proven_infeasible) {
     r.x = *options.incumbent;
     r.has_solution = true;
     r.objective = start_obj;
   }
-  if (Cbc_isProvenOptimal(c) && r.has_solution) {
+  if (proven_optimal && r.has_solution) {
     r.status = MipStatus::optimal;
     // Proven optimal: the bound is the objective (CBC's best-possible value
     // can lag behind when it prunes by objective integrality).
     r.bound = r.objective;
-  } else if ((Cbc_isProvenInfeasible(c) || (Cbc_isProvenOptimal(c) && !r.has_solution)) && options.incumbent) {
+  } else if (proven_infeasible && options.incumbent) {
     // Nothing at least as good as the start: the start is optimal.
     r.status = MipStatus::optimal;
     r.has_solution = true;
     r.x = *options.incumbent;
     r.objective = start_obj;
     r.bound = start_obj;
-  } else if (Cbc_isProvenInfeasible(c) || (Cbc_isProvenOptimal(c) && !r.has_solution)) {
+  } else if (proven_infeasible) {
     r.status = MipStatus::infeasible;
-  } else if (Cbc_isContinuousUnbounded(c)) {
+  } else if (cbc.isContinuousUnbounded() && !out_of_time) {
     r.status = MipStatus::unbounded;
-  } else if (Cbc_isSecondsLimitReached(c)) {
+  } else if (out_of_time || cbc.isSecondsLimitReached()) {
     r.status = MipStatus::time_limit;
-    r.bound = Cbc_getBestPossibleObjValue(c) + off;
-  } else if (Cbc_isNodeLimitReached(c)) {
+    // CBC's bound is sound only when its own search stopped it: after a
+    // handler stopped an LP, a node may have been pruned on a partial LP.
+    if (!watch.fired) r.bound = cbc.getBestPossibleObjValue() + off;
+  } else if (cbc.isNodeLimitReached()) {
     r.status = MipStatus::node_limit;
-    r.bound = Cbc_getBestPossibleObjValue(c) + off;
+    r.bound = cbc.getBestPossibleObjValue() + off;
   } else {
     r.status = MipStatus::error;
-    r.message = "Cbc_solve returned " + std::to_string(ret) + ", status " + std::to_string(Cbc_status(c)) +
-                "/" + std::to_string(Cbc_secondaryStatus(c));
+    r.message = "CbcMain1 returned " + std::to_string(ret) + ", status " + std::to_string(cbc.status()) + "/" +
+                std::to_string(cbc.secondaryStatus());
   }
   // Stopped before any bound was known: the box bound still holds.
   if ((r.status == MipStatus::time_limit || r.status == MipStatus::node_limit) && !std::isfinite(r.bound))

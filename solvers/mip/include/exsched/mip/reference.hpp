@@ -1,6 +1,6 @@
 #pragma once
-// The reference solvers on exactly our models, through their C APIs:
-// GLPK (glp_simplex for LPs, glp_intopt for MIPs) and CBC (Cbc_C_Interface).
+// The reference solvers on exactly our models, through their own APIs:
+// GLPK (glp_simplex for LPs, glp_intopt for MIPs) and CBC (CbcMain1).
 // Both run single-threaded with their output silenced.
 #include <cstdint>
 #include <optional>
@@ -24,7 +24,8 @@ MipResult glpk_solve_lp(const LpModel& lp);
 /// GLPK's branch-and-cut: glp_simplex on the relaxation, then glp_intopt
 /// (presolver off, so that the start reaches its heuristic callback).
 MipResult glpk_solve_mip(const MipModel& model, const ReferenceOptions& options);
-/// CBC (Cbc_solve) with one thread.
+/// CBC (CbcMain1) with one thread; the time limit is a wall-clock deadline from
+/// the call, enforced inside its LP solves by event handlers.
 MipResult cbc_solve_mip(const MipModel& model, const ReferenceOptions& options);
 
 }  // namespace exsched::mip
