@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "exsched/mip/gap_model.hpp"
+#include "exsched/problem/generators.hpp"
 #include "gap_backends_support.hpp"
 
 namespace exsched::mip {
@@ -167,6 +169,31 @@ TEST(GapBackends, TimeLimitedRunKeepsValidIncumbentAndBound) {
     expect_valid(p, r);
     ASSERT_TRUE(r.bound.has_value());
     EXPECT_GE(*r.bound, optimum - 1e-6);
+  }
+}
+
+// The model's building asks its stop function and ends with
+// BuildInterrupted when told to; a backend whose limit runs out while it
+// builds returns the primal start's schedule as a time-limited result.
+TEST(GapBackends, ModelBuildingStopsWithTheTimeLimit) {
+  OptwRandomParams big;
+  big.visits = 400;
+  big.window_width = 400.0;
+  big.budget = 600.0;
+  big.service = 2.0;
+  const Problem p = generate_optw_random(big);
+  int asked = 0;
+  EXPECT_THROW(GapModel(p, GapFormulation::time_flow, false, 0.0, [&] { return ++asked >= 3; }), BuildInterrupted);
+  EXPECT_EQ(asked, 3);
+  const GapModel whole(p, GapFormulation::big_m, false, 0.0, [] { return false; });
+  EXPECT_GT(whole.num_arcs(), 0);
+  for (const char* b : kExact) {
+    SCOPED_TRACE(b);
+    // Far less than building this model takes, even on a fast machine.
+    const Result r = run(b, p, 0.002);
+    ASSERT_EQ(r.status, Status::time_limit) << r.message;
+    if (has_schedule(r)) expect_valid(p, r);
+    EXPECT_FALSE(r.bound.has_value() && *r.bound < r.objective.at(0) - 1e-6);
   }
 }
 

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdint>
 #include <memory>
+#include <optional>
+#include <string>
 #include <utility>
 
 #include "exsched/mip/backend_model.hpp"
@@ -277,7 +279,37 @@ Result MipGapSolver::do_solve(const Problem& p, const SolveOptions& opt, const M
   // and strong branching cost more than they save (docs/mip.md has the
   // figures); time-flow is the model for the large windowed OPTW files, where
   // both pay.
-  const mip::GapModel model(p, formulation, /*names=*/false, o.window_split);
+  // Primal start first: when the model cannot be built within the time
+  // limit, its schedule is the answer (the limit counts from the call).
+  std::optional<Result> heuristic_start;
+  if (o.primal_start != "none") {
+    if (auto heuristic = collaborators_.make_heuristic(o.primal_start)) {
+      double limit = o.primal_start_time;
+      if (std::isfinite(opt.time_limit_s)) limit = std::min(limit, 0.05 * opt.time_limit_s);
+      heuristic_start = heuristic->solve(p, heuristic_options(opt.seed, limit, o.primal_start_idle));
+      if (!has_schedule(*heuristic_start)) {
+        log(opt.log_level, LogLevel::warning, name() + ": no primal start: " + heuristic_start->message);
+        heuristic_start.reset();
+      }
+    }
+  }
+  std::optional<mip::GapModel> built;
+  try {
+    built.emplace(p, formulation, /*names=*/false, o.window_split, [&clock] { return clock.expired(); });
+  } catch (const mip::BuildInterrupted&) {
+    const std::string why = "the time limit ran out while the model was being built (" +
+                            std::to_string(clock.elapsed_s()) + " s)";
+    if (!heuristic_start) return no_schedule(name(), Status::time_limit, why);
+    Result r = std::move(*heuristic_start);
+    r.status = Status::time_limit;
+    r.bound.reset();
+    r.bound_objective = -1;
+    r.trajectory.clear();
+    r.stats = {{"build_time_s", clock.elapsed_s()}};
+    r.message = why + "; the schedule is the primal start's";
+    return r;
+  }
+  const mip::GapModel& model = *built;
   const bool tf = model.formulation() == mip::GapFormulation::time_flow;
   const bool path_cuts = o.path_cuts == Switch::on || (o.path_cuts == Switch::automatic && tf);
   const long long polish_idle = o.polish_idle > 0 ? o.polish_idle : tf ? 200 : o.primal_start_idle;
@@ -309,15 +341,7 @@ Result MipGapSolver::do_solve(const Problem& p, const SolveOptions& opt, const M
     }
   };
   if (opt.incumbent) offer(*opt.incumbent);
-  if (o.primal_start != "none" && model.num_visits_kept() > 0) {
-    if (auto heuristic = collaborators_.make_heuristic(o.primal_start)) {
-      double limit = o.primal_start_time;
-      if (std::isfinite(opt.time_limit_s)) limit = std::min(limit, 0.05 * opt.time_limit_s);
-      const Result h = heuristic->solve(p, heuristic_options(opt.seed, limit, o.primal_start_idle));
-      if (has_schedule(h)) offer(h.schedule);
-      else log(opt.log_level, LogLevel::warning, name() + ": no primal start: " + h.message);
-    }
-  }
+  if (heuristic_start && model.num_visits_kept() > 0) offer(heuristic_start->schedule);
   if (start) res.stats["primal_start_reward"] = start_reward;
 
   mip::MipResult out;

@@ -22,6 +22,7 @@ void GapModel::add_big_m_rows(bool windows) {
   // direct arc allows, and then the arc gets its own lifted bound:
   //   t_i >= e_i + (t0 + s_si - e_i) x_si,   t_i <= l_i - (l_i + s_ie - t1) x_ie.
   for (const Arc& a : arcs_) {
+    tick(1);
     if (f != GapFormulation::big_m || (a.from < 0 && a.to < 0)) continue;
     if (a.from < 0 || a.to < 0) {
       const int i = a.from < 0 ? a.to : a.from;

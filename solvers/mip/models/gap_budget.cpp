@@ -22,12 +22,13 @@ bool GapModel::budget_is_exact(bool windows) const {
   return true;
 }
 
-bool GapModel::separations_obey_triangle() const {
+bool GapModel::separations_obey_triangle() {
   // Rows of sep_: a in start, 0..k-1 (row a + 1); columns c in 0..k-1, end (k).
   const std::size_t k = nodes_.size(), w = sep_stride_;
   for (std::size_t ra = 0; ra <= k; ++ra) {
     const double* from_a = sep_.data() + ra * w;
     for (std::size_t b = 0; b < k; ++b) {
+      tick(k);
       if (ra == b + 1) continue;
       const double ab = from_a[b];
       const double* from_b = sep_.data() + (b + 1) * w;

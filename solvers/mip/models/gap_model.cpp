@@ -61,8 +61,9 @@ double GapModel::compute_separation(int from, int to) const {
   return s + p_->t(a, b);
 }
 
-GapModel::GapModel(const Problem& caller, GapFormulation f, bool names, double window_split)
-    : p_(&caller), caller_(&caller), formulation_(f), names_(names) {
+GapModel::GapModel(const Problem& caller, GapFormulation f, bool names, double window_split, BuildStop stop)
+    : p_(&caller), caller_(&caller), formulation_(f), names_(names), stop_(std::move(stop)) {
+  tick(0);
   split_windows(caller, window_split);
   const Problem& p = *p_;
   const Robot& r = p.robots[0];
@@ -74,7 +75,7 @@ GapModel::GapModel(const Problem& caller, GapFormulation f, bool names, double w
   const int k = static_cast<int>(nodes_.size());
   sep_stride_ = static_cast<std::size_t>(k) + 1;
   sep_.assign(sep_stride_ * sep_stride_, 0.0);
-  for (int a = kStart; a < k; ++a)
+  for (int a = kStart; a < k; ++a, tick(static_cast<std::uint64_t>(k)))
     for (int b = 0; b <= k; ++b) {
       if (a == b) continue;
       sep_[static_cast<std::size_t>(a + 1) * sep_stride_ + static_cast<std::size_t>(b)] = compute_separation(a, b == k ? kEnd : b);
@@ -110,6 +111,7 @@ GapModel::GapModel(const Problem& caller, GapFormulation f, bool names, double w
   if (!infeasible_) direct_arc_ = add_arc(kStart, kEnd);
   for (int i = 0; i < k; ++i) add_arc(kStart, i);
   for (int i = 0; i < k; ++i) {
+    tick(static_cast<std::uint64_t>(k));
     const Node& a = nodes_[static_cast<std::size_t>(i)];
     const int ga = p.visit(a.visit).mutex;
     for (int j = 0; j < k; ++j) {
@@ -137,7 +139,7 @@ GapModel::GapModel(const Problem& caller, GapFormulation f, bool names, double w
                                name("v", a.from, a.to));
   }
 
-  for (int i = 0; i < k; ++i) add_reward_segments(i);
+  for (int i = 0; i < k; ++i, tick(1)) add_reward_segments(i);
 
   // Leave the start once, reach the end once.
   std::vector<Entry> row;
@@ -149,6 +151,7 @@ GapModel::GapModel(const Problem& caller, GapFormulation f, bool names, double w
   mip_.lp.add_row(1.0, 1.0, row, "reach_end");
   // Flow through each visit equals its visit variable.
   for (int i = 0; i < k; ++i) {
+    tick(in_arcs_[static_cast<std::size_t>(i)].size() + out_arcs_[static_cast<std::size_t>(i)].size());
     const int y = nodes_[static_cast<std::size_t>(i)].y_col;
     row.assign({{y, -1.0}});
     for (int a : in_arcs_[static_cast<std::size_t>(i)]) row.push_back({arcs_[static_cast<std::size_t>(a)].col, 1.0});
@@ -183,6 +186,7 @@ GapModel::GapModel(const Problem& caller, GapFormulation f, bool names, double w
     if (row.size() >= 2) mip_.lp.add_row(-kInf, 1.0, row, "mutex_" + std::to_string(groups[a].first));
     a = b;
   }
+  stop_ = nullptr;
 }
 
 }  // namespace exsched::mip

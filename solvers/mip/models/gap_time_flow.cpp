@@ -25,6 +25,7 @@ void GapModel::add_time_flow_rows() {
   // so the lower half is the column bound v_ij >= 0 (one row per arc, not
   // two; the same relaxation).
   for (const Arc& a : arcs_) {
+    tick(1);
     if (a.w_col < 0) continue;
     const double room = time_flow_latest(a) - nodes_[static_cast<std::size_t>(a.from)].e;
     if (room == 0.0) continue;  // v_ij is fixed at 0 by its bounds
@@ -33,6 +34,7 @@ void GapModel::add_time_flow_rows() {
   // Arrival at j (from the start or from a visit) is no later than j's start:
   //   sum_i (v_ij + (e_i + s_ij) x_ij) + sum_(s,j) (T0 + s_sj) x_sj <= sum_k (v_jk + e_j x_jk).
   for (int j = 0; j < static_cast<int>(nodes_.size()); ++j) {
+    tick(in_arcs_[static_cast<std::size_t>(j)].size() + out_arcs_[static_cast<std::size_t>(j)].size());
     row.clear();
     for (int id : in_arcs_[static_cast<std::size_t>(j)]) {
       const Arc& a = arcs_[static_cast<std::size_t>(id)];

@@ -44,12 +44,14 @@ void GapModel::compute_windows() {
   // Forward, earliest first; a visit that cannot start in its window is no
   // way through.
   detail::label_setting(e, std::less<double>(), [&](std::size_t u) {
+    tick(c);
     if (e[u] > p.visits[cand[u]].window_close + kTimeEps) return;
     for (std::size_t b = 0; b < c; ++b)
       e[b] = std::min(e[b], std::max(p.visits[cand[b]].window_open, e[u] + sep(u, b)));
   });
   // Backward, latest first, through the visits some path can hold.
   detail::label_setting(l, std::greater<double>(), [&](std::size_t u) {
+    tick(c);
     if (e[u] > l[u] + kTimeEps) return;
     for (std::size_t a = 0; a < c; ++a)
       l[a] = std::max(l[a], std::min(p.visits[cand[a]].window_close, l[u] - sep(a, u)));

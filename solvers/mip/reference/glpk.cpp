@@ -62,6 +62,9 @@ struct Callback {
   std::int64_t nodes = 0;
   std::int64_t node_limit = -1;  // ReferenceOptions::node_limit
   bool node_limit_hit = false;
+  // The wall-clock deadline from the call: GLPK's own tm_lim is checked
+  // inside its simplex; the callback also stops the tree when it passes.
+  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
   int n = 0;
 };
 
@@ -77,6 +80,7 @@ void callback(glp_tree* tree, void* info) {
     cb->node_limit_hit = true;
     glp_ios_terminate(tree);
   }
+  if (!cb->node_limit_hit && std::chrono::steady_clock::now() >= cb->deadline) glp_ios_terminate(tree);
   const int best = glp_ios_best_node(tree);
   if (best != 0) {
     cb->bound = glp_ios_node_bound(tree, best);
@@ -134,8 +138,15 @@ MipResult glpk_solve_mip(const MipModel& model, const ReferenceOptions& options)
   glp_smcp lp_parm;
   glp_init_smcp(&lp_parm);
   lp_parm.msg_lev = GLP_MSG_OFF;
-  if (std::isfinite(options.time_limit_s))
-    lp_parm.tm_lim = static_cast<int>(std::clamp(options.time_limit_s * 1000.0, 1.0, 2e9));
+  auto left_ms = [&] {
+    const double used = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return static_cast<int>(std::clamp((options.time_limit_s - used) * 1000.0, 1.0, 2e9));
+  };
+  if (std::isfinite(options.time_limit_s)) {
+    cb.deadline = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                           std::chrono::duration<double>(std::max(options.time_limit_s, 0.0)));
+    lp_parm.tm_lim = left_ms();
+  }
   const int lp_ret = glp_simplex(p.get(), &lp_parm);
   if (lp_ret == GLP_ETMLIM) {
     r.status = MipStatus::time_limit;
@@ -156,14 +167,12 @@ MipResult glpk_solve_mip(const MipModel& model, const ReferenceOptions& options)
   }
   // The relaxation's optimum bounds the MIP until the tree gives a better one.
   const double root_bound = glp_get_obj_val(p.get());
-  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   glp_iocp parm;
   glp_init_iocp(&parm);
   parm.msg_lev = GLP_MSG_OFF;
   parm.presolve = GLP_OFF;
   parm.mip_gap = options.relative_gap;
-  if (std::isfinite(options.time_limit_s))
-    parm.tm_lim = static_cast<int>(std::clamp((options.time_limit_s - elapsed) * 1000.0, 1.0, 2e9));
+  if (std::isfinite(options.time_limit_s)) parm.tm_lim = left_ms();
   parm.cb_func = callback;
   parm.cb_info = &cb;
   const int ret = glp_intopt(p.get(), &parm);

@@ -27,7 +27,10 @@
 //   sum_k z_ik = y_i,   t_k z_ik <= u_ik <= t_{k+1} z_ik,
 //   t_i = sum_k u_ik when y_i = 1,   reward_i = sum_k (alpha_k z_ik + beta_k u_ik),
 // and such a visit starts at its t_i (it may wait for a better reward).
+#include <cstdint>
+#include <functional>
 #include <memory>
+#include <stdexcept>
 #include <optional>
 #include <string>
 #include <vector>
@@ -54,6 +57,13 @@ enum class GapFormulation {
   budget_or_time_flow,  // budget where it is exact, else time_flow (the `mip` backend's auto)
 };
 
+/// Asked now and then while a model is built: true stops the build (a time
+/// limit that has run out), which then throws BuildInterrupted.
+using BuildStop = std::function<bool()>;
+struct BuildInterrupted : std::runtime_error {
+  BuildInterrupted() : std::runtime_error("the model's building was stopped") {}
+};
+
 class GapModel {
  public:
   /// Why a Problem is not a gap model (empty when it is one).
@@ -72,8 +82,11 @@ class GapModel {
   /// the copies' columns is a point of the unsplit LP). The copies' windows
   /// bind, so budget falls back to big_m. problem() is then the split
   /// problem; encode() and decode() translate.
+  /// `stop`: asked after every few ten thousand steps of the build (the
+  /// separations are O(n^2), the triangle check O(n^3)); when it says true
+  /// the constructor throws BuildInterrupted.
   explicit GapModel(const Problem& p, GapFormulation f = GapFormulation::big_m, bool names = true,
-                    double window_split = 0.0);
+                    double window_split = 0.0, BuildStop stop = {});
   /// The formulation built: the one asked for, or big_m when budget was
   /// asked for where it is not exact.
   GapFormulation formulation() const { return formulation_; }
@@ -172,7 +185,7 @@ class GapModel {
   double compute_separation(int from, int to) const;
   // Whether the budget formulation is exact here (see GapFormulation::budget).
   bool budget_is_exact(bool windows) const;
-  bool separations_obey_triangle() const;
+  bool separations_obey_triangle();  // (ticks: O(n^3))
   // Time-dependent rewards (gap_rewards.cpp): the pieces of node i's reward
   // on [e_i, l_i], their columns and the rows tying them to y_i and t_i.
   void add_reward_segments(int i);
@@ -192,6 +205,16 @@ class GapModel {
   int visits_split_ = 0;
   GapFormulation formulation_;
   bool names_ = true;
+  BuildStop stop_;             // only while building (cleared at the end of the constructor)
+  std::uint64_t work_ = 0, next_check_ = 0;
+  /// Counts `units` of building work; asks stop_ every 65,536 units.
+  void tick(std::uint64_t units) {
+    work_ += units;
+    if (stop_ && work_ >= next_check_) {
+      next_check_ = work_ + (1u << 16);
+      if (stop_()) throw BuildInterrupted();
+    }
+  }
   MipModel mip_;
   bool infeasible_ = false;
   bool triangle_ = false;
