@@ -8,6 +8,7 @@
 #include <limits>
 #include <sstream>
 
+#include "exsched/problem/office/door_model_file.hpp"
 #include "exsched/sim/output.hpp"
 #include "exsched/sim/simulate.hpp"
 
@@ -24,6 +25,7 @@ void add_simulate(CLI::App& app, int& exit_code) {
     std::uint64_t seed = 1;
     double time_limit = std::numeric_limits<double>::infinity();
     std::string output;
+    std::string learner = "kernel", truth = "eq3", door_model;
     bool quiet = false;
   };
   static Args a;
@@ -42,6 +44,14 @@ void add_simulate(CLI::App& app, int& exit_code) {
   cmd->add_option("--test-requests", a.test_requests, "requests per test (Section 6.3.2)")
       ->capture_default_str();
   cmd->add_option("--time-limit", a.time_limit, "seconds per interval solve (default: none)");
+  cmd->add_option("--learner", a.learner,
+                  "the robot's door model: kernel (Eq. 4), gaussian (Eq. 3 by maximum likelihood), spline "
+                  "(penalised logistic spline); docs/learning.md")
+      ->capture_default_str();
+  cmd->add_option("--truth", a.truth, "each trial's true door model: eq3 (the paper's) or two-bump")
+      ->capture_default_str();
+  cmd->add_option("--door-model", a.door_model,
+                  "a door-model file (docs/formats.md): the same piecewise-linear truth in every trial");
   cmd->add_option("-o,--output", a.output, "results file (JSON Lines, written atomically)")->required();
   cmd->add_flag("--quiet", a.quiet, "no progress lines on stderr");
   int* code = &exit_code;
@@ -55,6 +65,13 @@ void add_simulate(CLI::App& app, int& exit_code) {
     c.test_every = a.test_every;
     c.test_requests = a.test_requests;
     c.time_limit_s = a.time_limit;
+    c.learner = office::parse_learner_kind(a.learner, "--learner");
+    c.truth = office::parse_truth_family(a.truth, "--truth");
+    if (!a.door_model.empty()) {
+      if (a.truth != "eq3") throw InputError("--door-model: give either --door-model or --truth, not both");
+      c.door_model = std::make_shared<const office::Truth>(
+          office::read_door_model(a.door_model, office::default_building(), c.requests.length));
+    }
     validate(c);
     // Fail before the work, not after it: the file is written once, at the end.
     const std::filesystem::path dir = std::filesystem::path(a.output).parent_path();

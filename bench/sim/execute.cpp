@@ -9,7 +9,7 @@ namespace exsched::sim {
 
 Execution execute_interval(const office::Building& b, const Problem& p, const Schedule& s, Time t0,
                            const office::Truth& truth, std::span<const double> delivery_uniforms,
-                           std::mt19937_64& observations, office::Learner& learner) {
+                           std::mt19937_64& observations, office::DoorLearner& learner) {
   Execution ex;
   // Outcome of each delivery, by visit: -1 not a delivery, 0 closed, 1 open.
   std::vector<signed char> outcome(p.visits.size(), -1);

@@ -21,6 +21,8 @@ nlohmann::ordered_json to_json(const SimulationConfig& c, const IntervalRecord& 
   j["backend"] = a.backend;
   j["reward"] = a.exploration_tasks ? reward_name(a.reward) : "none";
   j["learns"] = a.learns;
+  j["learner"] = office::to_string(c.learner);
+  j["truth"] = c.door_model ? "door-model" : office::to_string(c.truth);
   j["interval"] = r.interval;
   j["intervals"] = c.intervals;
   j["model_error"] = r.model_error;

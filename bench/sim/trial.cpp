@@ -48,12 +48,14 @@ std::vector<IntervalRecord> run_trial(const SimulationConfig& c, int trial, std:
   const int minutes = static_cast<int>(c.requests.length);
 
   std::mt19937_64 truth_rng(stream_seed(c.seed, trial, Stream::truth));
-  const office::Truth truth = office::Truth::draw(doors, truth_rng);
-  // The robot's store of observations. `no-learning` keeps one too, only to
-  // count the doors it passed (Figure 8); its model is the constant 0.5.
-  office::Learner learner(doors, minutes);
+  const office::Truth truth = c.door_model ? *c.door_model : office::Truth::draw(c.truth, doors, truth_rng);
+  // The robot's store of observations and its model (c.learner). `no-learning`
+  // keeps a kernel store too, only to count the doors it passed (Figure 8);
+  // its model is the constant 0.5.
+  const std::unique_ptr<office::DoorLearner> learner =
+      office::make_learner(alg.learns ? c.learner : office::LearnerKind::kernel, doors, minutes);
   const office::ConstantModel half(doors, 0.5);
-  const office::DoorOpenModel& model = alg.learns ? static_cast<const office::DoorOpenModel&>(learner) : half;
+  const office::DoorOpenModel& model = alg.learns ? static_cast<const office::DoorOpenModel&>(*learner) : half;
   const double constant_error = office::mean_abs_error(half, truth, minutes);
 
   std::unique_ptr<Solver> solver = make_solver(alg.backend);
@@ -83,7 +85,7 @@ std::vector<IntervalRecord> run_trial(const SimulationConfig& c, int trial, std:
     spec.request_model = &model;
     spec.exploration_tasks = alg.exploration_tasks;
     spec.exploration = alg.reward;
-    spec.learner = alg.learns ? &learner : nullptr;
+    spec.learner = alg.learns ? &learner->samples() : nullptr;  // Eq. 5 for every learner
     const Problem p = office::make_interval_problem(b, spec);
 
     opt.seed = stream_seed(c.seed, trial, Stream::solver, k);
@@ -103,7 +105,7 @@ std::vector<IntervalRecord> run_trial(const SimulationConfig& c, int trial, std:
       rec.objective_request_reward = rep.objective.at(0);
       rec.objective_start_sum = rep.objective.at(1);
       rec.objective_exploration = rep.objective.at(2);
-      const Execution ex = execute_interval(b, p, r.schedule, kT0, truth, u, observation_rng, learner);
+      const Execution ex = execute_interval(b, p, r.schedule, kT0, truth, u, observation_rng, *learner);
       rec.tasks = ex.tasks;
       rec.travel_passes = ex.travel;
       rec.explore_passes = ex.explore;
@@ -112,8 +114,9 @@ std::vector<IntervalRecord> run_trial(const SimulationConfig& c, int trial, std:
       rec.delivered = ex.delivered;
       rec.expected_delivered = ex.expected_delivered;
     }
-    rec.total_observations = learner.total_observations();
-    rec.model_error = alg.learns ? office::mean_abs_error(learner, truth, minutes) : constant_error;
+    if (alg.learns) learner->refit();  // the doors with new observations
+    rec.total_observations = learner->samples().total_observations();
+    rec.model_error = alg.learns ? office::mean_abs_error(*learner, truth, minutes) : constant_error;
 
     if ((k + 1) % c.test_every == 0) {
       // The same 500 test requests for every algorithm of the trial.
@@ -126,7 +129,7 @@ std::vector<IntervalRecord> run_trial(const SimulationConfig& c, int trial, std:
     if (k + 1 == c.intervals) {
       rec.door_observations.resize(doors);
       for (std::size_t d = 0; d < doors; ++d)
-        rec.door_observations[d] = static_cast<int>(learner.observation_count(office::door_id(d)));
+        rec.door_observations[d] = static_cast<int>(learner->samples().observation_count(office::door_id(d)));
     }
     out.push_back(std::move(rec));
   }

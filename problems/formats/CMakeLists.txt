@@ -6,4 +6,5 @@ target_sources(exsched_problems PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/text_lines.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/optw.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/tsptw.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/door_model_file.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/files.cpp)

@@ -1,6 +1,7 @@
 // generate_office(): one interval of the paper's Section 6 world, with request
 // rewards from a freshly drawn truth (Eq. 3) and no observations yet.
 #include "exsched/problem/generators.hpp"
+#include "exsched/problem/office/door_model_file.hpp"
 #include "exsched/problem/office/interval_problem.hpp"
 
 namespace exsched {
@@ -13,10 +14,14 @@ Problem generate_office(const OfficeParams& params) {
   rp.min_window = params.min_window;
   rp.max_window = params.max_window;
   office::validate(rp);
+  const office::TruthFamily family = office::parse_truth_family(params.truth, "office.truth");
   // One stream, in this order: the truth of every door (a, mu, sigma door
-  // after door), then request draws until a jointly feasible set appears.
+  // after door; none for a door-model file), then request draws until a
+  // jointly feasible set appears.
   std::mt19937_64 rng(params.seed);
-  const office::Truth truth = office::Truth::draw(b.doors().size(), rng);
+  const office::Truth truth = params.door_model.empty()
+                                  ? office::Truth::draw(family, b.doors().size(), rng)
+                                  : office::read_door_model(params.door_model, b, params.interval);
   office::IntervalSpec spec;
   spec.name = "office-s" + std::to_string(params.seed);
   spec.length = params.interval;

@@ -147,7 +147,8 @@ TEST(BadInputsTable, CoversTheWholeFolder) {
   for (const BadInput& b : kBadInputs) EXPECT_TRUE(listed.insert(b.file).second) << "twice: " << b.file;
   std::set<std::string> present;
   for (const auto& e : fs::directory_iterator(testing::source_path("tests/data/bad")))
-    present.insert(e.path().filename().string());
+    if (!e.path().filename().string().starts_with("door_model_"))  // door-model files: tests/office/truths_test.cpp
+      present.insert(e.path().filename().string());
   EXPECT_EQ(listed, present);
   EXPECT_GE(present.size(), 15u);
 }

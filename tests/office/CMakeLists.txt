@@ -3,6 +3,8 @@
 exsched_add_test(office_tests
   ${CMAKE_CURRENT_SOURCE_DIR}/building_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/door_model_test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/learners_test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/truths_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/requests_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/interval_problem_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/doors_passed_test.cpp

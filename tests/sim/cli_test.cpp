@@ -115,6 +115,11 @@ TEST(SimulateCli, BadArgumentsAreOneLineAndExitTwo) {
       {"--trials 1", "--output"},
       {"--trials 1 --intervals 1 --algorithms none -o " + (d / "no-such-dir" / "x.jsonl").string(),
        "x.jsonl"},
+      {"--learner svm" + o, "--learner: unknown learner 'svm'"},
+      {"--truth flat" + o, "--truth: unknown truth 'flat'"},
+      {"--door-model " + exsched::testing::source_path("tests/data/bad/door_model_duplicate_door.txt").string() + o,
+       "door_model_duplicate_door.txt: line 4: door D7-01 given twice (first on line 3)"},
+      {"--door-model /no/such/file.txt" + o, "/no/such/file.txt: cannot open"},
   };
   for (const Case& c : cases) {
     const Ran r = run(d, c.args);

@@ -22,11 +22,16 @@ struct OfficeParams {
   double min_window = 5.0;  // request window length range, minutes
   double max_window = 30.0;
   ExplorationReward exploration_reward = ExplorationReward::informed;
+  /// The truth's family: "eq3" (the paper's) or "two-bump" (office/door_model.hpp).
+  std::string truth = "eq3";
+  /// When set, a door-model file (docs/formats.md) is the truth; no truth is drawn.
+  std::string door_model;
 };
 /// Section 6.1's interval: the building is office::default_building(), the
 /// robot leaves its home (the E1 lobby of floor 8) at 0 and returns by
-/// `interval`; the request rewards are the true probabilities (Eq. 3) of a
-/// truth drawn from `seed` (sampled at every whole minute); requests are
+/// `interval`; the request rewards are the true probabilities (Eq. 3, or the
+/// family `truth`, or the file `door_model`) of a truth drawn from `seed`
+/// (sampled at every whole minute); requests are
 /// redrawn until jointly feasible (exact test). The visit layout is that of
 /// office::make_interval_problem() (office/interval_problem.hpp).
 /// Throws InputError naming the field ("office.max_window: ...").

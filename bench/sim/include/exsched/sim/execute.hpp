@@ -7,7 +7,7 @@
 
 #include "exsched/problem/office/building.hpp"
 #include "exsched/problem/office/door_model.hpp"
-#include "exsched/problem/office/learner.hpp"
+#include "exsched/problem/office/door_learner.hpp"
 #include "exsched/problem/problem.hpp"
 #include "exsched/problem/schedule.hpp"
 
@@ -36,6 +36,6 @@ struct Execution {
 /// by visit (InputError when too short).
 Execution execute_interval(const office::Building& b, const Problem& p, const Schedule& s, Time t0,
                            const office::Truth& truth, std::span<const double> delivery_uniforms,
-                           std::mt19937_64& observations, office::Learner& learner);
+                           std::mt19937_64& observations, office::DoorLearner& learner);
 
 }  // namespace exsched::sim

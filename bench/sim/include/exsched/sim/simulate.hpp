@@ -6,10 +6,12 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "exsched/problem/office/door_learner.hpp"
 #include "exsched/problem/office/requests.hpp"
 #include "exsched/sim/algorithm.hpp"
 
@@ -29,6 +31,12 @@ struct SimulationConfig {
   double time_limit_s = std::numeric_limits<double>::infinity();
   /// The interval's requests: four, windows 5 to 30 minutes, in [0, 30].
   office::RequestDrawParams requests;
+  /// The robot's model of the doors (`--learner`, docs/learning.md); Eq. 4 by default.
+  office::LearnerKind learner = office::LearnerKind::kernel;
+  /// The family each trial's truth is drawn from (`--truth`); Eq. 3 by default.
+  office::TruthFamily truth = office::TruthFamily::eq3;
+  /// `--door-model FILE`: this truth in every trial instead of a drawn one.
+  std::shared_ptr<const office::Truth> door_model;
 };
 
 /// Throws InputError naming the option (--trials, --intervals, ...) when a

@@ -8,7 +8,7 @@
 // add the same terms in the same order, so they return the same double.
 #include <vector>
 
-#include "exsched/problem/office/door_model.hpp"
+#include "exsched/problem/office/door_learner.hpp"
 
 namespace exsched::office {
 
@@ -19,7 +19,7 @@ struct Observation {
   friend bool operator==(const Observation&, const Observation&) = default;
 };
 
-class Learner final : public DoorOpenModel {
+class Learner final : public DoorLearner {
  public:
   /// Kernel of Eq. 4 and 5: exp(-(t_s - t)^2 / 50), i.e. a Gaussian of variance 25.
   static constexpr double kKernelDenominator = 50.0;
@@ -30,7 +30,10 @@ class Learner final : public DoorOpenModel {
   /// `doors` doors, cached at whole minutes 0..`minutes`.
   explicit Learner(std::size_t doors, int minutes = 30);
 
-  void observe(DoorId door, Time t, bool open);
+  void observe(DoorId door, Time t, bool open) override;
+  void refit() override {}  // Eq. 4 is always current
+  const Learner& samples() const override { return *this; }
+  LearnerKind kind() const override { return LearnerKind::kernel; }
 
   /// Eq. 4: (0.5 + sum_open k) / (1.0 + sum_all k) over samples within 10 minutes.
   double p_open(DoorId door, Time t) const override;
@@ -41,7 +44,7 @@ class Learner final : public DoorOpenModel {
 
   /// The same values at whole minute m in [0, minutes()], straight from the
   /// cache (the fast path for building interval problems).
-  double p_open_at_minute(DoorId door, int m) const {
+  double p_open_at_minute(DoorId door, int m) const override {
     const Sums& s = cell(door, m);
     return (0.5 + s.open) / (1.0 + s.all);
   }
