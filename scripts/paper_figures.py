@@ -419,6 +419,9 @@ def readme(data, order, run, out, total_start, source):
     for para in analysis(data, order, present, err, suc, obs, claims, last, last_test, floor, ceiling):
         add(para)
         add("")
+    add("**Other learners.** Eq. 4 against maximum-likelihood learners (an Eq. 3 fit and a penalised "
+        "logistic spline) on the Eq. 3 truth and on a two-bump truth: `learners/README.md`, written by "
+        "`scripts/learner_figures.py` in the same reproduction.")
     text = "\n".join(L).rstrip() + "\n"
     if total_start:
         text = text.replace("@TOTAL@", f"**{fmt(time.time() - total_start, 1)} s**")

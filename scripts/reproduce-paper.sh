@@ -12,6 +12,10 @@
 #   EXSCHED_CLI=path   use this exsched binary; skip setup and build
 #   TRIALS, INTERVALS, SEED, THREADS, ALGORITHMS   override the protocol
 #   OUT=dir            output folder (default results/paper)
+#   LEARNER_TRIALS=n   trials of each beyond-the-paper learner run (default 10;
+#                      0 skips them): informed and uninformed with
+#                      --learner kernel|gaussian|spline on --truth eq3|two-bump,
+#                      into OUT/learners/, figures by scripts/learner_figures.py
 # docs/simulation.md describes the protocol and the output.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -22,6 +26,7 @@ SEED="${SEED:-1}"
 THREADS="${THREADS:-$(nproc)}"
 ALGORITHMS="${ALGORITHMS:-paper,ils}"
 OUT="${OUT:-results/paper}"
+LEARNER_TRIALS="${LEARNER_TRIALS:-10}"
 
 now() { date +%s.%N; }
 elapsed() { awk -v a="$1" -v b="$(now)" 'BEGIN { printf "%.1f", b - a }'; }
@@ -68,4 +73,41 @@ gzip -9 -f "$OUT/simulation.jsonl"
 /usr/bin/python3 scripts/paper_figures.py "$OUT/simulation.jsonl.gz" --run "$OUT/run.json" --out "$OUT" \
   --total-start "$t_start"
 echo "reproduce-paper: simulate ${sim_s} s, figures $(elapsed "$t_fig") s, total $(elapsed "$t_start") s"
+
+# Beyond the paper: every learner on both truths (docs/learning.md).
+if [ "$LEARNER_TRIALS" -gt 0 ]; then
+  mkdir -p "$OUT/learners"
+  runs=""
+  for truth in eq3 two-bump; do
+    for learner in kernel gaussian spline; do
+      file="$learner-$truth.jsonl"
+      lcmd=("$EXSCHED_CLI" simulate --algorithms informed,uninformed --learner "$learner" --truth "$truth"
+            --trials "$LEARNER_TRIALS" --intervals "$INTERVALS" --seed "$SEED" --threads "$THREADS" --quiet
+            -o "$OUT/learners/$file")
+      echo "reproduce-paper: ${lcmd[*]}"
+      t_run=$(now)
+      set +e
+      "${lcmd[@]}"
+      rc=$?
+      set -e
+      if [ "$rc" -ne 0 ]; then
+        echo "reproduce-paper: learner run failed (exit $rc)" >&2
+        exit "$rc"
+      fi
+      run_s=$(elapsed "$t_run")
+      gzip -9 -f "$OUT/learners/$file"
+      [ -n "$runs" ] && runs="$runs,"
+      runs="$runs
+  {\"command\": \"$(printf '%s ' "${lcmd[@]}" | sed 's/ $//')\", \"file\": \"$file.gz\", \"wall_s\": $run_s}"
+    done
+  done
+  cat > "$OUT/learners/run.json" <<JSON
+{"seed": $SEED, "threads": $THREADS, "nproc": $(nproc), "cpu": "$cpu", "commit": "$commit", "dirty_tree": $dirty,
+ "total_wall_s": $(elapsed "$t_start"),
+ "runs": [$runs
+ ]}
+JSON
+  /usr/bin/python3 scripts/learner_figures.py "$OUT/learners/run.json"
+  echo "reproduce-paper: with the learner runs, total $(elapsed "$t_start") s"
+fi
 exit "$sim_rc"

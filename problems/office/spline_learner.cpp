@@ -13,7 +13,6 @@ namespace {
 // Second derivatives (times h^2) of the four uniform cubic pieces at u in [0, 1].
 std::array<double, 4> second(double u) { return {1.0 - u, 3.0 * u - 2.0, 1.0 - 3.0 * u, u}; }
 
-double softplus(double s) { return s > 0 ? s + std::log1p(std::exp(-s)) : std::log1p(std::exp(s)); }
 double logistic(double s) { return s >= 0 ? 1.0 / (1.0 + std::exp(-s)) : std::exp(s) / (1.0 + std::exp(s)); }
 
 }  // namespace
@@ -52,9 +51,12 @@ double spline_log_posterior(std::span<const double> c, std::span<const SplineTer
   for (const SplineTerm& t : terms) {
     const double* cc = c.data() + t.first;
     const double s = cc[0] * t.b[0] + cc[1] * t.b[1] + cc[2] * t.b[2] + cc[3] * t.b[3];
-    v += t.w * (t.y * s - softplus(s));
+    // One exponential for both: e = exp(-|s|), softplus(s) = max(s, 0) + log1p(e),
+    // logistic(s) = 1 / (1 + e) for s >= 0 and e / (1 + e) otherwise.
+    const double e = std::exp(-std::abs(s));
+    v += t.w * (t.y * s - (std::max(s, 0.0) + std::log1p(e)));
     if (!grad) continue;
-    const double r = t.w * (t.y - logistic(s));
+    const double r = t.w * (t.y - (s >= 0 ? 1.0 : e) / (1.0 + e));
     for (int k = 0; k < 4; ++k) grad[t.first + k] += r * t.b[static_cast<std::size_t>(k)];
   }
   for (std::size_t i = 0; i < n; ++i) {
@@ -125,6 +127,7 @@ void SplineLearner::fit_door(DoorId door, std::span<const Observation> obs) {
   opt.set_upper_bounds(options_.bound);
   opt.set_max_objective(objective, &data);
   opt.set_xtol_rel(options_.xtol_rel);
+  opt.set_ftol_rel(options_.ftol_rel);
   opt.set_maxeval(options_.max_evals);
   double value = 0.0;
   try {

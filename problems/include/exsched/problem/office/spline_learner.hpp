@@ -19,7 +19,8 @@ struct SplineLearnerOptions {
   double prior_weight = 2.0;  // pseudo-observations at p = 0.5, spread over the minutes
   double bound = 20.0;        // |coefficient| <= bound (p within about 2e-9 of 0 and 1)
   int max_evals = 300;
-  double xtol_rel = 1e-7;
+  double xtol_rel = 1e-4;
+  double ftol_rel = 1e-7;
 };
 
 /// The uniform cubic B-spline basis on [0, length] with `segments` spans.

@@ -1,0 +1,232 @@
+#!/usr/bin/python3
+"""Beyond the paper: the door learners (docs/learning.md) on the Eq. 3 truth
+and on the two-bump truth, from the JSON Lines of `exsched simulate` alone.
+
+    /usr/bin/python3 scripts/learner_figures.py RUN.json [--out DIR]
+
+RUN.json (written by scripts/reproduce-paper.sh) lists the runs: for each, the
+command, its results file (JSON Lines, maybe gzipped; one learner, one truth,
+the algorithms informed and uninformed) and its wall time. Writes into DIR
+(default: the folder of RUN.json):
+  learners_error.png    model error after each interval, per truth
+  learners_success.png  success rate of the 500-request test, per truth
+  learners.csv          the table below (truth, learner, algorithm, ...)
+  README.md             the table, the targets and the runs, generated from
+                        the data (every number in it is computed here)
+Standard deviations are over trials (sample std, ddof = 1).
+"""
+import argparse
+import csv
+import gzip
+import json
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+SCHEMA = "exsched-simulate/1"
+LEARNERS = ["kernel", "gaussian", "spline"]
+TRUTHS = ["eq3", "two-bump"]
+ALGORITHMS = ["informed", "uninformed"]
+COLORS = {"kernel": "tab:blue", "gaussian": "tab:red", "spline": "tab:green"}
+TRUTH_TEXT = {"eq3": "Eq. 3 truth (the paper's)", "two-bump": "two-bump truth"}
+KERNEL_FLOOR = 0.062  # results/paper/README.md: Eq. 4's error with unlimited data (eq4_limits)
+
+
+def fail(msg):
+    print("learner_figures: " + msg, file=sys.stderr)
+    sys.exit(2)
+
+
+def load(path):
+    """{(truth, learner, algorithm): {trial: {interval: record}}}."""
+    out = {}
+    try:
+        f = gzip.open(path, "rt", encoding="utf-8") if path.endswith(".gz") else open(path, encoding="utf-8")
+    except OSError as e:
+        fail(f"{path}: {e.strerror}")
+    with f:
+        for n, line in enumerate(f, 1):
+            try:
+                r = json.loads(line)
+            except json.JSONDecodeError as e:
+                fail(f"{path}:{n}: not JSON ({e.msg})")
+            if r.get("schema") != SCHEMA or "learner" not in r or "truth" not in r:
+                fail(f"{path}:{n}: not a {SCHEMA} record with learner and truth")
+            key = (r["truth"], r["learner"], r["algorithm"])
+            out.setdefault(key, {}).setdefault(r["trial"], {})[r["interval"]] = r
+    return out
+
+
+def mean_std(values):
+    v = np.asarray(values, dtype=float)
+    if v.size == 0:
+        return float("nan"), float("nan")
+    return float(v.mean()), float(v.std(ddof=1)) if v.size > 1 else 0.0
+
+
+def series(trials, key):
+    by = {}
+    for recs in trials.values():
+        for i, r in recs.items():
+            if r.get(key) is not None:
+                by.setdefault(i, []).append(r[key])
+    return {i: mean_std(v) for i, v in sorted(by.items())}
+
+
+def last_values(trials, key):
+    vals = []
+    for recs in trials.values():
+        with_key = [i for i, r in recs.items() if r.get(key) is not None]
+        if with_key:
+            vals.append(recs[max(with_key)][key])
+    return vals
+
+
+def plot(data, key, ylabel, title, path, marker=None):
+    fig, axes = plt.subplots(1, 2, figsize=(12, 4.5), sharey=True)
+    for ax, truth in zip(axes, TRUTHS):
+        for learner in LEARNERS:
+            for alg in ALGORITHMS:
+                trials = data.get((truth, learner, alg))
+                if not trials:
+                    continue
+                s = series(trials, key)
+                xs = np.asarray(list(s))
+                ms = np.asarray([v[0] for v in s.values()])
+                ss = np.asarray([v[1] for v in s.values()])
+                c = COLORS[learner]
+                ax.plot(xs, ms, color=c, marker=marker, markersize=4, linestyle="-" if alg == "informed" else "--",
+                        label=f"{learner}, {alg}")
+                ax.fill_between(xs, ms - ss, ms + ss, color=c, alpha=0.12, linewidth=0)
+        ax.set_title(TRUTH_TEXT[truth])
+        ax.set_xlabel("interval")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize="small")
+    axes[0].set_ylabel(ylabel)
+    if key == "model_error":
+        axes[0].set_ylim(bottom=0)
+    fig.suptitle(title)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
+def fmt(m_s, digits=3):
+    m, s = m_s
+    return f"{m:.{digits}f} ± {s:.{digits}f}"
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("run")
+    ap.add_argument("--out")
+    args = ap.parse_args()
+    try:
+        with open(args.run, encoding="utf-8") as f:
+            run = json.load(f)
+    except (OSError, json.JSONDecodeError) as e:
+        fail(f"{args.run}: {e}")
+    base = os.path.dirname(os.path.abspath(args.run))
+    out = args.out or base
+    data = {}
+    for r in run["runs"]:
+        data.update(load(os.path.join(base, r["file"])))
+    if not data:
+        fail("no records")
+
+    plot(data, "model_error", "mean |learned - true| probability",
+         "Model error per learner (mean over trials, band: one std; dashed: uninformed)",
+         os.path.join(out, "learners_error.png"))
+    plot(data, "success_rate", "reward / optimal reward",
+         "Request success rate relative to optimal per learner (dashed: uninformed)",
+         os.path.join(out, "learners_success.png"), marker="o")
+
+    rows, table = [], {}
+    for truth in TRUTHS:
+        for learner in LEARNERS:
+            for alg in ALGORITHMS:
+                trials = data.get((truth, learner, alg))
+                if not trials:
+                    continue
+                intervals = max(max(recs) for recs in trials.values())
+                err = mean_std(last_values(trials, "model_error"))
+                suc = mean_std(last_values(trials, "success_rate"))
+                obs = mean_std(last_values(trials, "observations"))
+                rejected = sum(r["rejected"] for recs in trials.values() for r in recs.values())
+                table[(truth, learner, alg)] = (err, suc)
+                rows.append([truth, learner, alg, len(trials), intervals, err[0], err[1], suc[0], suc[1], obs[0],
+                             rejected])
+    with open(os.path.join(out, "learners.csv"), "w", newline="", encoding="utf-8") as f:
+        w = csv.writer(f)
+        w.writerow(["truth", "learner", "algorithm", "trials", "intervals", "error_mean", "error_std",
+                    "success_mean", "success_std", "observations_mean", "rejected"])
+        for r in rows:
+            w.writerow([f"{x:.6g}" if isinstance(x, float) else x for x in r])
+
+    L = ["# Beyond the paper: door learners on two truths", "",
+         "Generated by `scripts/learner_figures.py` from the runs listed below (written by "
+         "`scripts/reproduce-paper.sh`); every number is computed from their JSON Lines or from `run.json`. "
+         "Do not edit by hand. docs/learning.md describes the learners.", ""]
+    trials_used = sorted({r[3] for r in rows})
+    L += [f"- trials per run: {', '.join(map(str, trials_used))} (the paper's figures in `../` use 30; "
+          f"the learner runs use `LEARNER_TRIALS` to keep the whole reproduction within 10 minutes on 2 cores)",
+          f"- intervals: {', '.join(sorted({str(r[4]) for r in rows}))}; seed {run.get('seed')}; "
+          f"threads {run.get('threads')}; commit `{run.get('commit')}`"
+          + (" (with uncommitted changes)" if run.get("dirty_tree") else ""),
+          f"- machine: {run.get('nproc')} cores ({run.get('cpu')})",
+          f"- schedules rejected by the checker: **{sum(r[10] for r in rows)}**",
+          f"- wall time of the learner runs: **{sum(r['wall_s'] for r in run['runs']):.1f} s**; "
+          f"of the whole reproduction (build, the paper's runs and figures, these runs and figures): "
+          f"**{run.get('total_wall_s', float('nan')):.1f} s**", ""]
+    L += ["## After the last interval (mean ± one std over trials)", "",
+          "| truth | learner | algorithm | trials | model error | success rate | observations |",
+          "|---|---|---|---|---|---|---|"]
+    for r in rows:
+        L.append(f"| {r[0]} | {r[1]} | {r[2]} | {r[3]} | {r[5]:.4f} ± {r[6]:.4f} | {r[7]:.4f} ± {r[8]:.4f} | "
+                 f"{r[9]:.0f} |")
+    L += ["", "![model error](learners_error.png)", "", "![success rate](learners_success.png)", "",
+          "CSV: `learners.csv`.", "", "## Targets", ""]
+
+    def get(truth, learner, alg):
+        return table.get((truth, learner, alg))
+
+    g = get("eq3", "gaussian", "informed")
+    if g:
+        (e, _), (s, _) = g
+        L.append(f"- gaussian on the Eq. 3 truth, informed: model error {e:.4f} "
+                 f"({'below' if e < KERNEL_FLOOR else 'not below'} Eq. 4's floor {KERNEL_FLOOR}), "
+                 f"success rate {s:.4f} ({'at least' if s >= 0.99 else 'below'} 0.99).")
+    gu = get("eq3", "gaussian", "uninformed")
+    if gu:
+        (e, _), (s, _) = gu
+        L.append(f"- gaussian on the Eq. 3 truth, uninformed: model error {e:.4f}, success rate {s:.4f}.")
+    for truth in TRUTHS:
+        for alg in ALGORITHMS:
+            k, sp = get(truth, "kernel", alg), get(truth, "spline", alg)
+            if k and sp:
+                verdict = "lower than" if sp[0][0] < k[0][0] else "NOT lower than"
+                L.append(f"- spline on the {TRUTH_TEXT[truth]}, {alg}: model error {sp[0][0]:.4f}, {verdict} "
+                         f"kernel's {k[0][0]:.4f}.")
+    gk = get("two-bump", "gaussian", "informed"), get("two-bump", "kernel", "informed")
+    if all(gk):
+        L += ["", f"On the two-bump truth the Gaussian learner's knowledge of Eq. 3 is wrong: its informed "
+                  f"error is {gk[0][0][0]:.4f} against kernel's {gk[1][0][0]:.4f} (success "
+                  f"{gk[0][1][0]:.4f} against {gk[1][1][0]:.4f})."]
+        best = min((l for l in LEARNERS if get("two-bump", l, "informed")),
+                   key=lambda l: get("two-bump", l, "informed")[0][0])
+        L.append(f"The learner with the lowest informed error on the two-bump truth: {best}.")
+    L += ["", "## Runs", ""]
+    for r in run["runs"]:
+        L.append(f"- `{r['command']}`: {r['wall_s']:.1f} s")
+    with open(os.path.join(out, "README.md"), "w", encoding="utf-8") as f:
+        f.write("\n".join(L) + "\n")
+    print(f"learner_figures: wrote learners_error.png, learners_success.png, learners.csv and README.md in {out}")
+
+
+if __name__ == "__main__":
+    main()
