@@ -1,6 +1,8 @@
 #pragma once
-// The robot's learned door model, Eq. 4, and the informed exploration reward,
-// Eq. 5, both from the same stored observations (time, open?) per door.
+// The robot's learned door model, Eq. 4 (`learner=kernel`, the default
+// DoorLearner), and the informed exploration reward, Eq. 5, both from the same
+// stored observations (time, open?) per door. The fitted learners keep one of
+// these as their observation store, so Eq. 5 is the same for every learner.
 //
 // Queries at whole minutes 0..minutes (what the simulation asks for: every
 // door at every minute, many times) read per-door per-minute kernel sums kept
