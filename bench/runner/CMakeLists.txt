@@ -12,6 +12,7 @@ add_library(exsched_runner
   report.cpp
   views.cpp
   views_latency.cpp
+  views_limits.cpp
   merge.cpp
   cli.cpp)
 add_library(exsched::runner ALIAS exsched_runner)

@@ -63,7 +63,8 @@ void add_bench(CLI::App& app, int& exit_code) {
       ->capture_default_str()->check(cli_checks::non_negative());
   rp->add_option("--note", rep.note, "a line put under the markdown title (e.g. the command that made the results)");
   rp->add_option("--view", rep.view.view,
-                 "families (default: per-family summary), per-instance, optw, speedup, gaps or anytime (docs/bench.md)")
+                 "families (default: per-family summary), per-instance, optw, speedup, gaps, anytime or limits "
+                 "(docs/bench.md)")
       ->capture_default_str();
   rp->add_option("--baseline", rep.view.baseline,
                  "speedup: the label the others are compared with; gaps: the label whose shortfall is closed");

@@ -139,7 +139,8 @@ Table optw_summary(const Family& F) {
 }  // namespace
 
 const std::vector<std::string>& view_names() {
-  static const std::vector<std::string> v = {"families", "per-instance", "optw", "speedup", "gaps", "anytime"};
+  static const std::vector<std::string> v = {"families", "per-instance", "optw", "speedup", "gaps", "anytime",
+                                             "limits"};
   return v;
 }
 
@@ -149,6 +150,7 @@ std::vector<Table> make_view(const std::vector<ojson>& records, const ViewOption
   if (o.latency != "median" && o.latency != "min")
     throw InputError("--latency: expected median or min, got '" + o.latency + "'");
   std::vector<Table> out;
+  if (o.view == "limits") return {limits_table(records)};
   for (const auto& F : group(records)) {
     if (!o.family.empty() && F.name != o.family) continue;
     if (!o.baseline.empty() && std::find(F.labels.begin(), F.labels.end(), o.baseline) == F.labels.end()) {

@@ -193,4 +193,7 @@ std::vector<Table> speedup_tables(const Family& F, const ViewOptions& o);
 Table gaps_table(const Family& F, const ViewOptions& o);
 Table anytime_table(const Family& F);
 
+/// The `limits` view (views_limits.cpp): over every record, whatever its family.
+Table limits_table(const std::vector<ojson>& records);
+
 }  // namespace exsched::runner::views_detail

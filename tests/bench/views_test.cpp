@@ -1,4 +1,4 @@
-// `bench report --view ...`: the per-instance, optw, speedup, gaps and
+// `bench report --view ...`: the per-instance, optw, speedup, gaps, limits and
 // anytime views are computed from the records alone.
 #include <gtest/gtest.h>
 
@@ -207,6 +207,42 @@ TEST(BenchViews, TheCliWritesMarkdownAndCsvAndRefusesUnknownViewsAndBaselines) {
   EXPECT_NE(r.err.find("--baseline: no backend label 'zz'"), std::string::npos) << r.err;
   r = cli({"bench", "report", (tmp / "r.jsonl").string(), "--view", "gaps", "--latency", "mean"}, tmp.path());
   EXPECT_EQ(r.code, 2);
+}
+
+}  // namespace
+}  // namespace exsched::bench_test
+
+namespace exsched::bench_test {
+namespace {
+
+TEST(BenchViews, LimitsCountsJobsPastTheTargetPerBackendAndLimit) {
+  auto job = [](const std::string& label, const std::string& inst, double limit, double solve, double wall,
+                bool killed) {
+    ojson r = {{"label", label}, {"instance", inst}, {"family", "f"}, {"time_limit_s", limit},
+               {"wall_time_s", wall}, {"killed", killed ? ojson("time") : ojson(nullptr)}};
+    r["solve_time_s"] = killed ? ojson(nullptr) : ojson(solve);
+    return r;
+  };
+  // Target: solve <= 1.05 limit + 0.05. At 1 s: 1.09 is within, 1.11 past.
+  const std::vector<ojson> rs = {job("a", "x", 1.0, 1.09, 1.2, false), job("a", "y", 1.0, 1.11, 1.3, false),
+                                 job("a", "x", 0.1, 0.02, 0.05, false), job("b", "x", 1.0, 0.0, 6.0, true)};
+  runner::ViewOptions o;
+  o.view = "limits";
+  const auto ts = runner::make_view(rs, o);
+  ASSERT_EQ(ts.size(), 1u);
+  const runner::Table& t = ts[0];
+  ASSERT_EQ(t.rows.size(), 2u);
+  EXPECT_EQ(cell(t, 0, "1 s: jobs"), "2");
+  EXPECT_EQ(cell(t, 0, "1 s: past target"), "1");
+  EXPECT_EQ(cell(t, 0, "1 s: worst solve/limit"), "1.110");
+  EXPECT_EQ(cell(t, 0, "1 s: worst on"), "y");
+  EXPECT_EQ(cell(t, 0, "0.1 s: worst solve/limit"), "0.200");
+  EXPECT_EQ(cell(t, 0, "0.1 s: past target"), "0");
+  // A killed job has no solve time: its wall time counts.
+  EXPECT_EQ(cell(t, 1, "1 s: killed"), "1");
+  EXPECT_EQ(cell(t, 1, "1 s: past target"), "1");
+  EXPECT_EQ(cell(t, 1, "1 s: worst wall/limit"), "6.000");
+  EXPECT_EQ(cell(t, 1, "0.1 s: jobs"), "-");
 }
 
 }  // namespace

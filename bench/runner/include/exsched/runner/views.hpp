@@ -17,7 +17,7 @@ struct Table {
 };
 
 struct ViewOptions {
-  std::string view = "families";  // families | per-instance | optw | speedup | gaps | anytime
+  std::string view = "families";  // families | per-instance | optw | speedup | gaps | anytime | limits
   std::string baseline;           // speedup: the backend label the others are compared with; gaps: whose shortfall
   std::string latency = "median"; // a cell's latency over its runs: median | min
   std::string family;             // only this family (empty: all)
