@@ -26,4 +26,5 @@ add_subdirectory(bench)
 add_subdirectory(mip)
 add_subdirectory(orienteering)
 add_subdirectory(dp)
+add_subdirectory(timing)
 

@@ -26,4 +26,10 @@ std::vector<std::string> Collaborators::request_scheduler_names() const {
   return out;
 }
 
+const Retimer* Collaborators::retimer(const std::string& name) const {
+  for (const Retimer& r : retimers)
+    if (r.name == name) return &r;
+  return nullptr;
+}
+
 }  // namespace exsched

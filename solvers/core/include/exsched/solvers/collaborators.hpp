@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "exsched/solvers/request_scheduling.hpp"
+#include "exsched/solvers/retiming.hpp"
 #include "exsched/solvers/solver.hpp"
 
 namespace exsched {
@@ -24,6 +25,9 @@ struct Collaborators {
   std::vector<NamedSolver> heuristics;
   /// The implementations of request scheduling; the first is the default.
   std::vector<RequestScheduler> request_schedulers;
+  /// Implementations of route retiming (the values of the pipeline's options
+  /// retime and request-timing besides none / earliest).
+  std::vector<Retimer> retimers;
 
   /// The heuristic called `name`, or nullptr.
   std::unique_ptr<Solver> make_heuristic(const std::string& name) const;
@@ -31,6 +35,8 @@ struct Collaborators {
   const RequestScheduler* request_scheduler(const std::string& name) const;
   std::vector<std::string> heuristic_names() const;
   std::vector<std::string> request_scheduler_names() const;
+  /// The retimer called `name`, or nullptr.
+  const Retimer* retimer(const std::string& name) const;
 };
 
 }  // namespace exsched
