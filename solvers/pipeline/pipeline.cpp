@@ -65,14 +65,37 @@ namespace {
 struct PipelineOptions {
   RestrictionOptions restriction;
   std::string request_solver = "exact";
+  std::string retime = "none";              // or a Retimer's name: a post-pass on every gap's tour
+  std::string request_timing = "earliest";  // or a Retimer's name: requests timed for reward
 };
+
+// The retimers `c` offers, behind the value that means "do not retime".
+std::vector<std::string> retime_values(const Collaborators& c, const std::string& off) {
+  std::vector<std::string> v = {off};
+  for (const Retimer& r : c.retimers) v.push_back(r.name);
+  return v;
+}
+
+void add_stats(Result& res, const RetimeOutcome& o, const std::string& prefix) {
+  for (const auto& [k, v] : o.stats) res.stats[prefix + k] += v;
+  res.stats[prefix + "retime_replaced"] += o.replaced ? 1 : 0;
+  res.stats[prefix + "retime_fell_back"] += o.fell_back ? 1 : 0;
+  res.stats[prefix + "retime_gain"] += o.gain;
+}
 
 class Pipeline final : public Solver {
  public:
   Pipeline(std::string name, std::unique_ptr<Solver> gap, const Collaborators& c)
-      : name_(std::move(name)), gap_(std::move(gap)), schedulers_(request_schedulers(c)) {
+      : name_(std::move(name)), gap_(std::move(gap)), schedulers_(request_schedulers(c)), retimers_(c.retimers) {
     own_.include(restriction_table(), &PipelineOptions::restriction);
     add_request_solver_option(own_, &PipelineOptions::request_solver, schedulers_);
+    own_.text("request-timing", &PipelineOptions::request_timing, retime_values(c, "earliest"),
+              "earliest: requests as early as possible in their restricted windows; ipopt: at the times "
+              "that maximise their reward inside those windows, gaps formed around them (docs/timing.md)");
+    if (gap_)
+      own_.text("retime", &PipelineOptions::retime, retime_values(c, "none"),
+                "post-pass on every gap's tour: none, or ipopt (order kept, start times that maximise the "
+                "exploration reward, replaced only when the checker accepts; docs/timing.md)");
     specs_ = own_.specs();
     if (gap_)
       for (const auto& s : gap_->options()) specs_.push_back(s);
@@ -99,16 +122,28 @@ class Pipeline final : public Solver {
       (mine ? own : gap_opt.params)[k] = v;
     }
     const PipelineOptions po = own_.values(own);
-    if (!p.has_required()) return solve_single_gap(p, gap_opt, deadline);
+    if (!p.has_required()) return solve_single_gap(p, gap_opt, po, deadline);
     return solve_with_requests(p, opt, po, gap_opt, deadline);
   }
 
   // A problem without requests is one gap: the gap backend gets the problem itself.
-  Result solve_single_gap(const Problem& p, SolveOptions gap_opt, const Deadline& deadline) const {
+  Result solve_single_gap(const Problem& p, SolveOptions gap_opt, const PipelineOptions& po,
+                          const Deadline& deadline) const {
     Result r;
     if (gap_) {  // the same seed too: as if the gap backend were called directly
       gap_opt.time_limit_s = deadline.remaining_s();
       r = gap_->solve(p, gap_opt);
+      if (has_schedule(r) && r.schedule.routes.size() == 1)
+        if (const Retimer* rt = retimer(po.retime)) {
+          const RetimeOutcome o = rt->run(p, r.schedule.routes[0], {}, &deadline);
+          add_stats(r, o, "");
+          if (o.replaced) {
+            r.schedule.routes[0] = o.route;
+            r.objective = evaluate_objectives(p, r.schedule);
+            if (r.status == Status::optimal) r.status = Status::feasible;  // the proof was for other times
+            r.bound.reset();
+          }
+        }
     } else {
       r.status = Status::feasible;
       r.schedule.routes.assign(p.robots.size(), Route{});
@@ -137,7 +172,13 @@ class Pipeline final : public Solver {
       return res;
     }
     // Step 2: the requests as early as possible inside the restricted windows.
-    const EarliestResult er = schedule_requests(p, rr.windows, search, schedulers_, po.request_solver);
+    EarliestResult er = schedule_requests(p, rr.windows, search, schedulers_, po.request_solver);
+    // ... or, in the same order, at the times that maximise their reward there.
+    if (const Retimer* rt = retimer(po.request_timing); rt && !er.route.empty()) {
+      const RetimeOutcome o = rt->run(p, Route{er.route}, rr.windows, &deadline);
+      add_stats(res, o, "request_");
+      if (o.replaced) er.route = o.route.visits;
+    }
     res.stats["request_orders_explored"] = static_cast<double>(er.orders);
     res.stats["request_nodes"] = static_cast<double>(er.nodes + rr.nodes);
     if (er.route.empty()) {
@@ -171,7 +212,12 @@ class Pipeline final : public Solver {
         if (!gp.problem.visits.empty()) {
           gap_opt.seed = gap_seed(opt.seed, k);
           gap_opt.time_limit_s = deadline.remaining_s() / static_cast<double>(gaps.size() - k);
-          const Result g = gap_->solve(gp.problem, gap_opt);
+          Result g = gap_->solve(gp.problem, gap_opt);
+          if (const Retimer* rt = retimer(po.retime); rt && has_schedule(g) && g.schedule.routes.size() == 1) {
+            const RetimeOutcome o = rt->run(gp.problem, g.schedule.routes[0], {}, &deadline);
+            add_stats(res, o, "");
+            if (o.replaced) g.schedule.routes[0] = o.route;
+          }
           if (has_schedule(g) && !g.schedule.routes.empty()) {
             for (const ScheduledVisit& sv : g.schedule.routes[0].visits) {
               const VisitId parent = gp.parent[idx(sv.visit)];
@@ -199,9 +245,16 @@ class Pipeline final : public Solver {
     return res;
   }
 
+  const Retimer* retimer(const std::string& name) const {
+    for (const Retimer& r : retimers_)
+      if (r.name == name) return &r;
+    return nullptr;
+  }
+
   std::string name_;
   std::unique_ptr<Solver> gap_;
   std::vector<RequestScheduler> schedulers_;
+  std::vector<Retimer> retimers_;
   OptionTable<PipelineOptions> own_;
   std::vector<OptionSpec> specs_;
 };

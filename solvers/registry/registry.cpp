@@ -2,6 +2,7 @@
 
 #include "exsched/mip/request_scheduler.hpp"
 #include "exsched/solvers/pipeline/pipeline.hpp"
+#include "exsched/solvers/timing/retime.hpp"
 
 namespace exsched {
 
@@ -41,6 +42,8 @@ const Collaborators& collaborators() {
     Collaborators out;
     // Request scheduling (step 2) besides the pipeline's own exact search.
     for (RequestScheduler& r : mip_request_schedulers()) out.request_schedulers.push_back(std::move(r));
+    // Route timing (the pipeline's retime and request-timing options).
+    out.retimers.push_back(timing::ipopt_retimer());
     // Heuristics are made bare (no pipeline) and get the same collaborators
     // (none of them needs any, so this does not recurse).
     for (const BackendInfo& b : backends())
