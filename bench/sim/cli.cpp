@@ -25,6 +25,7 @@ void add_simulate(CLI::App& app, int& exit_code) {
     double time_limit = std::numeric_limits<double>::infinity();
     std::string output;
     bool quiet = false;
+    std::string request_timing = "earliest";
   };
   static Args a;
   cmd->add_option("--algorithms", a.algorithms,
@@ -44,6 +45,10 @@ void add_simulate(CLI::App& app, int& exit_code) {
   cmd->add_option("--time-limit", a.time_limit, "seconds per interval solve (default: none)");
   cmd->add_option("-o,--output", a.output, "results file (JSON Lines, written atomically)")->required();
   cmd->add_flag("--quiet", a.quiet, "no progress lines on stderr");
+  cmd->add_option("--request-timing", a.request_timing,
+                  "earliest|ipopt: requests as early as possible, or timed by Ipopt for the highest modelled "
+                  "success in their restricted windows (docs/timing.md)")
+      ->capture_default_str();
   int* code = &exit_code;
   cmd->callback([code] {
     SimulationConfig c;
@@ -55,6 +60,7 @@ void add_simulate(CLI::App& app, int& exit_code) {
     c.test_every = a.test_every;
     c.test_requests = a.test_requests;
     c.time_limit_s = a.time_limit;
+    c.request_timing = a.request_timing;
     validate(c);
     // Fail before the work, not after it: the file is written once, at the end.
     const std::filesystem::path dir = std::filesystem::path(a.output).parent_path();

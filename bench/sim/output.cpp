@@ -43,6 +43,7 @@ nlohmann::ordered_json to_json(const SimulationConfig& c, const IntervalRecord& 
   j["delivered"] = r.delivered;
   j["expected_delivered"] = r.expected_delivered;
   j["observations"] = r.total_observations;
+  j["request_timing"] = c.request_timing;
   if (r.door_observations.empty())
     j["door_observations"] = nullptr;
   else

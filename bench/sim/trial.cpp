@@ -30,6 +30,8 @@ void validate(const SimulationConfig& c) {
   office::validate(c.requests);
   if (c.requests.length != std::floor(c.requests.length))
     throw InputError("requests.length: the interval must be a whole number of minutes (the learner's grid)");
+  if (c.request_timing != "earliest" && c.request_timing != "ipopt")
+    throw InputError("--request-timing: must be earliest or ipopt, got '" + c.request_timing + "'");
 }
 
 namespace {
@@ -60,6 +62,8 @@ std::vector<IntervalRecord> run_trial(const SimulationConfig& c, int trial, std:
   SolveOptions opt;
   opt.time_limit_s = c.time_limit_s;
   opt.log_level = LogLevel::quiet;
+  for (const OptionSpec& o : solver->options())  // the pipeline's option; `random` has none
+    if (o.name == "request-timing" && c.request_timing != "earliest") opt.params["request-timing"] = c.request_timing;
 
   office::RequestDrawParams test_params = c.requests;
   test_params.count = c.test_requests;

@@ -29,6 +29,10 @@ struct SimulationConfig {
   double time_limit_s = std::numeric_limits<double>::infinity();
   /// The interval's requests: four, windows 5 to 30 minutes, in [0, 30].
   office::RequestDrawParams requests;
+  /// The pipeline's request-timing option for every algorithm that has it
+  /// (earliest: as early as possible; ipopt: at the times of highest modelled
+  /// success inside the restricted windows, docs/timing.md).
+  std::string request_timing = "earliest";
 };
 
 /// Throws InputError naming the option (--trials, --intervals, ...) when a
