@@ -15,6 +15,15 @@
 namespace exsched {
 namespace {
 
+// Under AddressSanitizer an Ipopt solve costs about a second (MUMPS's work
+// arrays go through ASan's mmap allocator): the sanitizer build checks 2
+// intervals per test, the Release build 8.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr std::uint64_t kIntervals = 2;
+#else
+constexpr std::uint64_t kIntervals = 8;
+#endif
+
 // An office interval planned with a learner that has seen 400 random door
 // observations drawn from a random truth: request rewards (Eq. 4) and
 // exploration rewards (Eq. 5) both vary over the interval.
@@ -53,7 +62,7 @@ Result solve(const Problem& p, Params params) {
 
 TEST(Retime, GapToursRetimedByIpoptAreValidAndNeverWorse) {
   int replaced = 0;
-  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+  for (std::uint64_t seed = 1; seed <= kIntervals; ++seed) {
     const auto li = learned_interval(seed);
     const Problem& p = li->problem;
     const Result a = solve(p, {});
@@ -76,7 +85,7 @@ TEST(Retime, GapToursRetimedByIpoptAreValidAndNeverWorse) {
 
 TEST(Retime, RequestTimingRaisesTheRequestRewardInsideTheRestrictedWindows) {
   int raised = 0;
-  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+  for (std::uint64_t seed = 1; seed <= kIntervals; ++seed) {
     const auto li = learned_interval(100 + seed);
     const Problem& p = li->problem;
     const Result a = solve(p, {});

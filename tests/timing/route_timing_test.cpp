@@ -11,6 +11,15 @@
 namespace exsched::timing {
 namespace {
 
+// Under AddressSanitizer every Ipopt solve costs about a second (MUMPS's
+// large work arrays go through ASan's mmap allocator), so the sanitizer
+// build runs a sample; the Release build runs the full 2 x 120 routes.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr int kRoutes = 8;
+#else
+constexpr int kRoutes = 120;
+#endif
+
 struct RandomRoute {
   std::vector<std::unique_ptr<Curve>> curves;
   std::vector<Reward> rewards;  // kept alive for the piecewise curves
@@ -81,7 +90,7 @@ void expect_at_least_the_grid_dp(bool piecewise, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   constexpr double kStep = 0.01;
   int strictly_better = 0, below = 0;
-  for (int k = 0; k < 120; ++k) {
+  for (int k = 0; k < kRoutes; ++k) {
     const RandomRoute r = random_route(rng, piecewise);
     std::vector<TimedStep> p = r.steps;
     ASSERT_TRUE(propagate_bounds(p));
@@ -101,7 +110,7 @@ void expect_at_least_the_grid_dp(bool piecewise, std::uint64_t seed) {
   }
   // Informative, and a guard against a vacuous comparison: Ipopt's
   // continuous times beat the grid on most routes.
-  EXPECT_GT(strictly_better, 30) << below << " below the grid (within tolerance)";
+  EXPECT_GT(strictly_better, kRoutes / 4) << below << " below the grid (within tolerance)";
 }
 
 TEST(RouteTiming, AtLeastTheFineGridDpOnSmoothMultiBumpRoutes) { expect_at_least_the_grid_dp(false, 11); }
@@ -111,7 +120,7 @@ TEST(RouteTiming, AtLeastTheFineGridDpOnPiecewiseLinearRoutes) { expect_at_least
 TEST(RouteTiming, NeverWorseThanAGivenFeasibleSchedule) {
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  for (int k = 0; k < 100; ++k) {
+  for (int k = 0; k < kRoutes; ++k) {
     const RandomRoute r = random_route(rng, k % 2 == 1);
     std::vector<TimedStep> p = r.steps;
     propagate_bounds(p);

@@ -32,7 +32,7 @@ struct RouteTimingOptions {
   Hessian hessian = Hessian::exact;
   int max_iter = 100;              // Ipopt iterations per start
   double max_cpu_s = 1.0;          // Ipopt CPU seconds per start (callers pass the remaining deadline)
-  double tol = 1e-8;               // Ipopt's tol (docs/timing.md: 1e-4 saves a third of the iterations, loses ~1e-5 of value)
+  double tol = 1e-8;               // Ipopt's tol (docs/timing.md)
   int grid_points = 48;            // coarse grid of the widest window, for the grid-DP start
   bool polish = true;              // after Ipopt, try the curves' kinks near each start
   /// Tests only: a value f_i returns NaN at (the failure path of an invalid number).
