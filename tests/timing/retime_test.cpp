@@ -15,7 +15,7 @@
 namespace exsched {
 namespace {
 
-// Under AddressSanitizer an Ipopt solve costs about a second (MUMPS's work
+// Under AddressSanitizer Ipopt solves are many times slower (MUMPS's work
 // arrays go through ASan's mmap allocator): the sanitizer build checks 2
 // intervals per test, the Release build 8.
 #if defined(__SANITIZE_ADDRESS__)

@@ -11,9 +11,9 @@
 namespace exsched::timing {
 namespace {
 
-// Under AddressSanitizer every Ipopt solve costs about a second (MUMPS's
-// large work arrays go through ASan's mmap allocator), so the sanitizer
-// build runs a sample; the Release build runs the full 2 x 120 routes.
+// Under AddressSanitizer Ipopt solves are many times slower (MUMPS's work
+// arrays go through ASan's mmap allocator, which clears them), so the
+// sanitizer build runs a sample; the Release build runs the full 2 x 120 routes.
 #if defined(__SANITIZE_ADDRESS__)
 constexpr int kRoutes = 8;
 #else
