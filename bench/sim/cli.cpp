@@ -27,6 +27,7 @@ void add_simulate(CLI::App& app, int& exit_code) {
     std::string output;
     std::string learner = "kernel", truth = "eq3", door_model;
     bool quiet = false;
+    std::string request_timing = "earliest";
   };
   static Args a;
   cmd->add_option("--algorithms", a.algorithms,
@@ -54,6 +55,10 @@ void add_simulate(CLI::App& app, int& exit_code) {
                   "a door-model file (docs/formats.md): the same piecewise-linear truth in every trial");
   cmd->add_option("-o,--output", a.output, "results file (JSON Lines, written atomically)")->required();
   cmd->add_flag("--quiet", a.quiet, "no progress lines on stderr");
+  cmd->add_option("--request-timing", a.request_timing,
+                  "earliest|ipopt: requests as early as possible, or timed by Ipopt for the highest modelled "
+                  "success in their restricted windows (docs/timing.md)")
+      ->capture_default_str();
   int* code = &exit_code;
   cmd->callback([code] {
     SimulationConfig c;
@@ -72,6 +77,7 @@ void add_simulate(CLI::App& app, int& exit_code) {
       c.door_model = std::make_shared<const office::Truth>(
           office::read_door_model(a.door_model, office::default_building(), c.requests.length));
     }
+    c.request_timing = a.request_timing;
     validate(c);
     // Fail before the work, not after it: the file is written once, at the end.
     const std::filesystem::path dir = std::filesystem::path(a.output).parent_path();

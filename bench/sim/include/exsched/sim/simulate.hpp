@@ -37,6 +37,10 @@ struct SimulationConfig {
   office::TruthFamily truth = office::TruthFamily::eq3;
   /// `--door-model FILE`: this truth in every trial instead of a drawn one.
   std::shared_ptr<const office::Truth> door_model;
+  /// The pipeline's request-timing option for every algorithm that has it
+  /// (earliest: as early as possible; ipopt: at the times of highest modelled
+  /// success inside the restricted windows, docs/timing.md).
+  std::string request_timing = "earliest";
 };
 
 /// Throws InputError naming the option (--trials, --intervals, ...) when a
