@@ -59,8 +59,6 @@ class DpSolver final : public Backend<DpOptions> {
     if (reward_objective(p) < 0) return {false, "dp: no reward objective (optional_reward or total_reward) to maximise"};
     const Robot& r = p.robots[0];
     if (!std::isfinite(r.t_begin) || !std::isfinite(r.t_end)) return {false, "dp: the robot's interval must be finite"};
-    for (const Visit& v : p.visits)
-      if (!v.reward.is_constant()) return {false, "dp: time-dependent rewards are not supported yet"};
     return {};
   }
 
@@ -147,6 +145,11 @@ Result DpSolver::do_solve(const Problem& p, const SolveOptions& opt, const DpOpt
   res.stats["initial_bound"] = bound;
 
   dp::Memory mem = dp::initial_memory(in, o.ng_size);
+  // Time-dependent rewards: value functions rarely dominate each other, so a
+  // relaxation that may repeat visits grows too many labels; every resource
+  // is critical from the first pass on (one pass, elementary labeling).
+  if (in.time_dependent)
+    for (int r = 0; r < in.resources; ++r) mem.add_everywhere(r);
   int zero = 0;
   for (int w = 0; w < in.n; ++w) zero += in.zero_cycle[static_cast<std::size_t>(w)];
   res.stats["zero_cycle_visits"] = zero;
@@ -163,7 +166,8 @@ Result DpSolver::do_solve(const Problem& p, const SolveOptions& opt, const DpOpt
       status = Status::time_limit;
       break;
     }
-    const dp::PassResult pr = dp::label_pass(in, cb, mem, inc, opt.relative_gap, lim);
+    const dp::PassResult pr = in.time_dependent ? dp::td_label_pass(in, cb, mem, inc, opt.relative_gap, lim)
+                                                : dp::label_pass(in, cb, mem, inc, opt.relative_gap, lim);
     created += pr.created, dominated += pr.dominated, pruned += pr.pruned, peak = std::max(peak, pr.peak);
     if (pr.end != dp::PassEnd::done) {
       status = pr.end == dp::PassEnd::time_limit ? Status::time_limit : Status::node_limit;

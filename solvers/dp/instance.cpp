@@ -72,7 +72,9 @@ Instance prepare(const Problem& p) {
     in.open.push_back(v.window_open);
     in.e.push_back(e[i]);
     in.l.push_back(std::max(e[i], l[i]));
-    in.reward.push_back(v.reward.at(e[i]));
+    // Time-dependent: the largest reward over the window bounds every start.
+    in.reward.push_back(v.reward.is_constant() ? v.reward.at(e[i]) : v.reward.max_on(e[i], std::max(e[i], l[i])));
+    in.time_dependent = in.time_dependent || !v.reward.is_constant();
     in.duration.push_back(v.duration);
     int res = in.resources;
     if (v.mutex >= 0) {

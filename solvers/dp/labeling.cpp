@@ -96,8 +96,7 @@ class Pass {
       const Label& a = labels_[static_cast<std::size_t>(at[k])];
       if (a.t > x.t || a.r < x.r) continue;
       const std::uint64_t* ab = bits(at[k]);
-      bool subset = true;
-      for (std::size_t q = 0; q < words_ && subset; ++q) subset = (ab[q] & ~xb[q]) == 0;
+      const bool subset = subset_of(ab, xb, words_);
       if (subset) return true;
     }
     return false;
@@ -121,14 +120,7 @@ class Pass {
     }
     // The new set: what w remembers of the parent's, and w's own resource.
     std::vector<std::uint64_t>& nb = scratch_;
-    nb.resize(words_);
-    const std::uint64_t* m = mem_.at(w);
-    for (std::size_t q = 0; q < words_; ++q) nb[q] = pb[q] & m[q];
-    nb[static_cast<std::size_t>(res) / 64] |= std::uint64_t{1} << (res % 64);
-    double cap = 0.0;
-    for (std::size_t q = 0; q < words_; ++q)
-      for (std::uint64_t x = nb[q]; x; x &= x - 1)
-        cap += in_.res_cap[q * 64 + static_cast<std::size_t>(__builtin_ctzll(x))];
+    const double cap = remembered_set(in_, mem_, pb, w, nb);  // what w remembers of the parent's, and w itself
     const Label x{start + in_.duration[uw], start, r + in_.reward[uw], cap, potential, w, parent,
                   static_cast<int>(settled_[uw].size())};
     if (dominated(x, nb.data(), settled_[uw], 0)) {
@@ -158,14 +150,8 @@ class Pass {
 
   // No resource twice on the route of label `id`.
   bool is_elementary(int id) {
-    if (stamp_.empty()) stamp_.assign(static_cast<std::size_t>(in_.resources), 0);
-    ++round_;
-    for (int k = id; k >= 0; k = labels_[static_cast<std::size_t>(k)].parent) {
-      int& s = stamp_[static_cast<std::size_t>(in_.resource[static_cast<std::size_t>(labels_[static_cast<std::size_t>(k)].visit)])];
-      if (s == round_) return false;
-      s = round_;
-    }
-    return true;
+    return elementary_(in_, id, [&](int k) { return labels_[static_cast<std::size_t>(k)].visit; },
+                       [&](int k) { return labels_[static_cast<std::size_t>(k)].parent; });
   }
 
   // Label `id` can go straight to the end: a route of the relaxation.
@@ -204,8 +190,7 @@ class Pass {
   std::vector<std::vector<int>> settled_;  // per visit: settled labels, in time order
   std::priority_queue<Item> heap_;
   std::vector<std::uint64_t> parent_bits_, scratch_;
-  std::vector<int> stamp_;
-  int round_ = 0;
+  ElementaryCheck elementary_;
   PassResult res_;
 };
 

@@ -1,7 +1,8 @@
 #pragma once
 // The parts of the `dp` backend (docs/dp.md): the instance the labeling works
 // on (instance.cpp), the backward completion bound (completion_bound.cpp) and
-// one forward labeling pass of the DSSR loop (labeling.cpp).
+// one forward labeling pass of the DSSR loop (labeling.cpp; td_labeling.cpp
+// with pwl.cpp for time-dependent rewards).
 //
 // Nothing here assumes the triangle inequality: effective windows, the
 // completion bound and the dominance rule hold for any travel matrix and for
@@ -27,7 +28,8 @@ struct Instance {
   int n = 0;                          // kept visits
   std::vector<int> visit;             // kept visit -> index in p->visits
   std::vector<double> open, e, l;     // window open; effective earliest / latest start
-  std::vector<double> reward, duration;
+  std::vector<double> reward, duration;  // reward: the largest over the effective window
+  bool time_dependent = false;        // some kept visit's reward depends on its start
   std::vector<int> resource;          // kept visit -> resource
   int resources = 0;
   std::vector<double> res_cap;        // per resource: its largest positive reward (0 if none)
@@ -45,7 +47,7 @@ struct Instance {
 
 /// Effective windows (label setting over every path of visits, forward and
 /// backward), the visits that fit, resources and the zero-time cycles.
-/// Precondition: one robot, constant rewards, a finite interval.
+/// Precondition: one robot, a finite interval.
 Instance prepare(const Problem& p);
 
 /// Upper bound on r_w plus everything collectable after w when w starts at
@@ -58,6 +60,10 @@ class CompletionBound {
   /// at() knows only the effective windows.
   double at(int w, double s) const;
   bool complete() const { return complete_; }
+  /// The front of w, (L descending, R ascending); nullptr when not complete().
+  const std::vector<std::pair<double, double>>* front(int w) const {
+    return complete_ ? &front_[static_cast<std::size_t>(w)] : nullptr;
+  }
   long long labels() const { return labels_; }
 
  private:
@@ -111,6 +117,51 @@ struct Memory {
   }
 };
 
+/// a is a subset of b (bitsets of `words` words).
+inline bool subset_of(const std::uint64_t* a, const std::uint64_t* b, std::size_t words) {
+  for (std::size_t q = 0; q < words; ++q)
+    if (a[q] & ~b[q]) return false;
+  return true;
+}
+
+/// The set a label at w remembers when it extends a label remembering pb:
+/// (pb & mask(w)) | {resource(w)}, into `out`; returns the sum of its caps.
+inline double remembered_set(const Instance& in, const Memory& mem, const std::uint64_t* pb, int w,
+                             std::vector<std::uint64_t>& out) {
+  const std::size_t words = mem.words;
+  const int res = in.resource[static_cast<std::size_t>(w)];
+  out.resize(words);
+  const std::uint64_t* m = mem.at(w);
+  for (std::size_t q = 0; q < words; ++q) out[q] = pb[q] & m[q];
+  out[static_cast<std::size_t>(res) / 64] |= std::uint64_t{1} << (res % 64);
+  double cap = 0.0;
+  for (std::size_t q = 0; q < words; ++q)
+    for (std::uint64_t x = out[q]; x; x &= x - 1)
+      cap += in.res_cap[q * 64 + static_cast<std::size_t>(__builtin_ctzll(x))];
+  return cap;
+}
+
+/// Whether the route of a label repeats no resource: walks the parents
+/// (visit_of(k), parent_of(k); -1 ends) with a stamp per resource.
+class ElementaryCheck {
+ public:
+  template <class VisitOf, class ParentOf>
+  bool operator()(const Instance& in, int id, VisitOf visit_of, ParentOf parent_of) {
+    if (stamp_.empty()) stamp_.assign(static_cast<std::size_t>(in.resources), 0);
+    ++round_;
+    for (int k = id; k >= 0; k = parent_of(k)) {
+      int& s = stamp_[static_cast<std::size_t>(in.resource[static_cast<std::size_t>(visit_of(k))])];
+      if (s == round_) return false;
+      s = round_;
+    }
+    return true;
+  }
+
+ private:
+  std::vector<int> stamp_;
+  int round_ = 0;
+};
+
 /// The first memory: each visit remembers the resources of its `ng_size`
 /// nearest visits (by the steps between them, either way; 0: none), and the
 /// resources on cycles of zero-time steps are critical.
@@ -136,6 +187,12 @@ struct PassResult {
 /// incumbent replace it on the way. `relative_gap` widens the pruning.
 PassResult label_pass(const Instance& in, const CompletionBound& cb, const Memory& mem, Incumbent& inc,
                       double relative_gap, const PassLimits& lim);
+
+/// The same pass for time-dependent rewards (td_labeling.cpp): labels carry
+/// their value as a non-decreasing piecewise-linear function of the last
+/// start; the budget counts labels plus the points of their functions.
+PassResult td_label_pass(const Instance& in, const CompletionBound& cb, const Memory& mem, Incumbent& inc,
+                         double relative_gap, const PassLimits& lim);
 
 /// Resources used more than once on a route of kept visits, most used first
 /// (then by index).

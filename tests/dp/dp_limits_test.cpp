@@ -134,10 +134,7 @@ TEST(DpLimits, UnsupportedProblemsSayWhy) {
   auto dp = make_gap_solver("dp");
   Problem td = base;
   td.visits[3].reward = Reward::piecewise({{0.0, 1.0}, {100.0, 5.0}});
-  EXPECT_EQ(dp->supports(td).reason, "dp: time-dependent rewards are not supported yet");
-  const Result r = dp->solve(td, {});
-  EXPECT_EQ(r.status, Status::unsupported);
-  EXPECT_EQ(r.message, "dp: time-dependent rewards are not supported yet");
+  EXPECT_TRUE(dp->supports(td).ok) << "time-dependent rewards are supported (dp_time_dependent_test.cpp)";
   Problem two = base;
   two.robots.push_back(two.robots[0]);
   EXPECT_FALSE(dp->supports(two).ok);
@@ -151,7 +148,7 @@ TEST(DpLimits, UnsupportedProblemsSayWhy) {
 }
 
 // With the pipeline (make_solver), an office interval with requests: dp
-// refuses its time-dependent gaps, the requests stay scheduled.
+// solves its gaps, the schedule is valid.
 TEST(DpLimits, OfficeIntervalThroughThePipeline) {
   OfficeParams op;
   op.seed = 3;
