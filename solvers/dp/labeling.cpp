@@ -45,7 +45,7 @@ class Pass {
   Pass(const Instance& in, const CompletionBound& cb, const Memory& mem, Incumbent& inc, double gap,
        const PassLimits& lim)
       : in_(in), cb_(cb), mem_(mem), inc_(inc), gap_(gap), lim_(lim),
-        words_(mem.words), settled_(static_cast<std::size_t>(in.n)) {}
+        words_(mem.words), settled_(static_cast<std::size_t>(in.n)), best_r_(static_cast<std::size_t>(in.n)) {}
 
   PassResult run() {
     threshold_ = prune_threshold(inc_, gap_);
@@ -63,11 +63,13 @@ class Pass {
         continue;
       }
       auto& at = settled_[static_cast<std::size_t>(x.visit)];
-      if (dominated(x, bits(id), at, static_cast<std::size_t>(x.seen))) {
+      if (dominated(x, bits(id), x.visit, static_cast<std::size_t>(x.seen))) {
         ++res_.dominated;
         continue;
       }
       at.push_back(id);
+      auto& best = best_r_[static_cast<std::size_t>(x.visit)];
+      best.push_back(best.empty() ? x.r : std::max(best.back(), x.r));
       if (lim_.node_limit >= 0 && *lim_.nodes >= lim_.node_limit) return stop(PassEnd::node_limit);
       ++*lim_.nodes;
       if ((++pops & 255) == 0 && lim_.clock->expired()) return stop(PassEnd::time_limit);
@@ -91,8 +93,12 @@ class Pass {
   }
 
   // A settled label of the same visit (from index `from` on) that dominates x.
-  bool dominated(const Label& x, const std::uint64_t* xb, const std::vector<int>& at, std::size_t from) const {
+  // (best_r_: the largest reward among the first k+1 settled labels; below x's, none of them dominates.)
+  bool dominated(const Label& x, const std::uint64_t* xb, int visit, std::size_t from) const {
+    const std::vector<int>& at = settled_[static_cast<std::size_t>(visit)];
+    const std::vector<double>& best = best_r_[static_cast<std::size_t>(visit)];
     for (std::size_t k = at.size(); k-- > from;) {
+      if (best[k] < x.r) break;
       const Label& a = labels_[static_cast<std::size_t>(at[k])];
       if (a.t > x.t || a.r < x.r) continue;
       const std::uint64_t* ab = bits(at[k]);
@@ -123,7 +129,7 @@ class Pass {
     const double cap = remembered_set(in_, mem_, pb, w, nb);  // what w remembers of the parent's, and w itself
     const Label x{start + in_.duration[uw], start, r + in_.reward[uw], cap, potential, w, parent,
                   static_cast<int>(settled_[uw].size())};
-    if (dominated(x, nb.data(), settled_[uw], 0)) {
+    if (dominated(x, nb.data(), w, 0)) {
       ++res_.dominated;
       return true;
     }
@@ -188,6 +194,7 @@ class Pass {
   std::vector<Label> labels_;
   std::vector<std::uint64_t> bits_;
   std::vector<std::vector<int>> settled_;  // per visit: settled labels, in time order
+  std::vector<std::vector<double>> best_r_;  // per visit: prefix maxima of the settled labels' rewards
   std::priority_queue<Item> heap_;
   std::vector<std::uint64_t> parent_bits_, scratch_;
   ElementaryCheck elementary_;

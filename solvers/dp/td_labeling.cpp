@@ -47,7 +47,7 @@ class TdPass {
   TdPass(const Instance& in, const CompletionBound& cb, const Memory& mem, Incumbent& inc, double gap,
          const PassLimits& lim)
       : in_(in), cb_(cb), mem_(mem), inc_(inc), gap_(gap), lim_(lim), words_(mem.words),
-        settled_(static_cast<std::size_t>(in.n)) {}
+        settled_(static_cast<std::size_t>(in.n)), best_top_(static_cast<std::size_t>(in.n)) {}
 
   PassResult run() {
     threshold_ = prune_threshold(inc_, gap_);
@@ -65,11 +65,13 @@ class TdPass {
         continue;
       }
       auto& at = settled_[static_cast<std::size_t>(x.visit)];
-      if (dominated(pts(x), x.npts, bits(id), at, static_cast<std::size_t>(x.seen))) {
+      if (dominated(pts(x), x.npts, bits(id), x.visit, static_cast<std::size_t>(x.seen))) {
         ++res_.dominated;
         continue;
       }
       at.push_back(id);
+      auto& best = best_top_[static_cast<std::size_t>(x.visit)];
+      best.push_back(best.empty() ? x.top : std::max(best.back(), x.top));
       if (lim_.node_limit >= 0 && *lim_.nodes >= lim_.node_limit) return stop(PassEnd::node_limit);
       ++*lim_.nodes;
       if ((++pops & 255) == 0 && lim_.clock->expired()) return stop(PassEnd::time_limit);
@@ -91,9 +93,12 @@ class TdPass {
     return res_;
   }
 
-  bool dominated(const pwl::Pt* f, int nf, const std::uint64_t* xb, const std::vector<int>& at,
-                 std::size_t from) const {
+  // (best_top_: the largest top among the first k+1 settled labels; below x's, none of them dominates.)
+  bool dominated(const pwl::Pt* f, int nf, const std::uint64_t* xb, int visit, std::size_t from) const {
+    const std::vector<int>& at = settled_[static_cast<std::size_t>(visit)];
+    const std::vector<double>& best = best_top_[static_cast<std::size_t>(visit)];
     for (std::size_t k = at.size(); k-- > from;) {
+      if (best[k] < f[nf - 1].v - 1e-9) break;
       const TLabel& a = labels_[static_cast<std::size_t>(at[k])];
       if (a.t0 > f[0].t || a.top < f[nf - 1].v) continue;
       const std::uint64_t* ab = bits(at[k]);
@@ -148,7 +153,7 @@ class TdPass {
     }
     std::vector<std::uint64_t>& nb = scratch_;
     const double cap = remembered_set(in_, mem_, pb, w, nb);  // what w remembers of the parent's, and w itself
-    if (dominated(f, n, nb.data(), settled_[uw], 0)) {
+    if (dominated(f, n, nb.data(), w, 0)) {
       ++res_.dominated;
       return drop(), true;
     }
@@ -222,6 +227,7 @@ class TdPass {
   std::vector<pwl::Pt> pool_, parent_pts_;
   std::vector<std::uint64_t> bits_;
   std::vector<std::vector<int>> settled_;
+  std::vector<std::vector<double>> best_top_;  // per visit: prefix maxima of the settled labels' tops
   std::priority_queue<Item> heap_;
   std::vector<std::uint64_t> parent_bits_, scratch_;
   ElementaryCheck elementary_;
