@@ -45,7 +45,7 @@ class Pass {
   Pass(const Instance& in, const CompletionBound& cb, const Memory& mem, Incumbent& inc, double gap,
        const PassLimits& lim)
       : in_(in), cb_(cb), mem_(mem), inc_(inc), gap_(gap), lim_(lim),
-        words_(mem.words), settled_(static_cast<std::size_t>(in.n)) {}
+        words_(mem.words), settled_(static_cast<std::size_t>(in.n)), best_r_(static_cast<std::size_t>(in.n)) {}
 
   PassResult run() {
     threshold_ = prune_threshold(inc_, gap_);
@@ -63,11 +63,13 @@ class Pass {
         continue;
       }
       auto& at = settled_[static_cast<std::size_t>(x.visit)];
-      if (dominated(x, bits(id), at, static_cast<std::size_t>(x.seen))) {
+      if (dominated(x, bits(id), x.visit, static_cast<std::size_t>(x.seen))) {
         ++res_.dominated;
         continue;
       }
       at.push_back(id);
+      auto& best = best_r_[static_cast<std::size_t>(x.visit)];
+      best.push_back(best.empty() ? x.r : std::max(best.back(), x.r));
       if (lim_.node_limit >= 0 && *lim_.nodes >= lim_.node_limit) return stop(PassEnd::node_limit);
       ++*lim_.nodes;
       if ((++pops & 255) == 0 && lim_.clock->expired()) return stop(PassEnd::time_limit);
@@ -91,13 +93,16 @@ class Pass {
   }
 
   // A settled label of the same visit (from index `from` on) that dominates x.
-  bool dominated(const Label& x, const std::uint64_t* xb, const std::vector<int>& at, std::size_t from) const {
+  // (best_r_: the largest reward among the first k+1 settled labels; below x's, none of them dominates.)
+  bool dominated(const Label& x, const std::uint64_t* xb, int visit, std::size_t from) const {
+    const std::vector<int>& at = settled_[static_cast<std::size_t>(visit)];
+    const std::vector<double>& best = best_r_[static_cast<std::size_t>(visit)];
     for (std::size_t k = at.size(); k-- > from;) {
+      if (best[k] < x.r) break;
       const Label& a = labels_[static_cast<std::size_t>(at[k])];
       if (a.t > x.t || a.r < x.r) continue;
       const std::uint64_t* ab = bits(at[k]);
-      bool subset = true;
-      for (std::size_t q = 0; q < words_ && subset; ++q) subset = (ab[q] & ~xb[q]) == 0;
+      const bool subset = subset_of(ab, xb, words_);
       if (subset) return true;
     }
     return false;
@@ -121,17 +126,10 @@ class Pass {
     }
     // The new set: what w remembers of the parent's, and w's own resource.
     std::vector<std::uint64_t>& nb = scratch_;
-    nb.resize(words_);
-    const std::uint64_t* m = mem_.at(w);
-    for (std::size_t q = 0; q < words_; ++q) nb[q] = pb[q] & m[q];
-    nb[static_cast<std::size_t>(res) / 64] |= std::uint64_t{1} << (res % 64);
-    double cap = 0.0;
-    for (std::size_t q = 0; q < words_; ++q)
-      for (std::uint64_t x = nb[q]; x; x &= x - 1)
-        cap += in_.res_cap[q * 64 + static_cast<std::size_t>(__builtin_ctzll(x))];
+    const double cap = remembered_set(in_, mem_, pb, w, nb);  // what w remembers of the parent's, and w itself
     const Label x{start + in_.duration[uw], start, r + in_.reward[uw], cap, potential, w, parent,
                   static_cast<int>(settled_[uw].size())};
-    if (dominated(x, nb.data(), settled_[uw], 0)) {
+    if (dominated(x, nb.data(), w, 0)) {
       ++res_.dominated;
       return true;
     }
@@ -158,14 +156,8 @@ class Pass {
 
   // No resource twice on the route of label `id`.
   bool is_elementary(int id) {
-    if (stamp_.empty()) stamp_.assign(static_cast<std::size_t>(in_.resources), 0);
-    ++round_;
-    for (int k = id; k >= 0; k = labels_[static_cast<std::size_t>(k)].parent) {
-      int& s = stamp_[static_cast<std::size_t>(in_.resource[static_cast<std::size_t>(labels_[static_cast<std::size_t>(k)].visit)])];
-      if (s == round_) return false;
-      s = round_;
-    }
-    return true;
+    return elementary_(in_, id, [&](int k) { return labels_[static_cast<std::size_t>(k)].visit; },
+                       [&](int k) { return labels_[static_cast<std::size_t>(k)].parent; });
   }
 
   // Label `id` can go straight to the end: a route of the relaxation.
@@ -202,10 +194,10 @@ class Pass {
   std::vector<Label> labels_;
   std::vector<std::uint64_t> bits_;
   std::vector<std::vector<int>> settled_;  // per visit: settled labels, in time order
+  std::vector<std::vector<double>> best_r_;  // per visit: prefix maxima of the settled labels' rewards
   std::priority_queue<Item> heap_;
   std::vector<std::uint64_t> parent_bits_, scratch_;
-  std::vector<int> stamp_;
-  int round_ = 0;
+  ElementaryCheck elementary_;
   PassResult res_;
 };
 
