@@ -373,6 +373,7 @@ Result MipGapSolver::do_solve(const Problem& p, const SolveOptions& opt, const M
       path = model.make_path_separator(o.path_cut_arcs);
       seps.push_back(path.get());
     }
+    bnb.time_limit_s = clock.remaining_s();  // the separators' setup above counts
     out = mip::branch_and_bound(model.mip(), bnb, seps, tree_heuristic.get(), start, &bs);
     // The search's counters under their own names (docs/mip.md lists them).
     using Counter = std::int64_t mip::BnbStats::*;
@@ -405,7 +406,7 @@ Result MipGapSolver::do_solve(const Problem& p, const SolveOptions& opt, const M
     }
   } else {
     mip::ReferenceOptions ro;
-    ro.time_limit_s = remaining;
+    ro.time_limit_s = clock.remaining_s();
     ro.relative_gap = opt.relative_gap;
     ro.node_limit = opt.node_limit;
     ro.incumbent = start;

@@ -155,7 +155,9 @@ MipResult branch_and_bound(const MipModel& model, const BnbOptions& options,
   BnbStats local;
   BnbStats& st = stats ? *stats : local;
   st = BnbStats{};
+  const auto entered = detail::Clock::now();
   detail::Search search(model, options, separators, heuristic);
+  search.start_clock(entered);
   return search.run(incumbent, st);
 }
 

@@ -32,6 +32,9 @@ bool is_fractional(const MipModel& m, const std::vector<double>& x, double tol);
 
 class Search {
  public:
+  /// The clock's start, when it is earlier than the constructor's (the LP's
+  /// setup in the constructor counts against the time limit).
+  void start_clock(Clock::time_point t) { t0_ = t; }
   Search(const MipModel& model, const BnbOptions& opt, const std::vector<CutSeparator*>& seps,
          PrimalHeuristic* heur)
       : model_(model), opt_(opt), seps_(seps), heur_(heur), lp_(model.lp, lp_options(opt)),

@@ -53,7 +53,7 @@ RunResult run_dual(SimplexState& s) {
       s.repair_dual(true);
     }
     if (s.iteration_cap_reached()) return RunResult::iteration_limit;
-    if (s.iterations % 32 == 0 && s.time_is_up()) return RunResult::time_limit;
+    if (s.time_is_up()) return RunResult::time_limit;
     // The objective cutoff: a margin above the bound against the round-off
     // in the updated reduced costs.
     if (s.cutoff_active && s.iterations % 4 == 0) {

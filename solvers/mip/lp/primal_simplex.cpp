@@ -27,7 +27,7 @@ RunResult run_primal(SimplexState& s, bool phase1) {
       if (!phase1 && s.repairs != repairs) return RunResult::numerical;
     }
     if (s.iteration_cap_reached()) return RunResult::iteration_limit;
-    if (s.iterations % 32 == 0 && s.time_is_up()) return RunResult::time_limit;
+    if (s.time_is_up()) return RunResult::time_limit;
 
     // Prices: phase 1 costs are -1 / +1 on the basic variables below / above
     // their bounds, 0 elsewhere; phase 2 uses the work costs.

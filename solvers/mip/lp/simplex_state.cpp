@@ -219,6 +219,13 @@ void SimplexState::exact_weights_from(int from) {
   if (!opt.exact_new_row_weights || need_refactor || opt.devex_pricing) return;
   std::vector<double> rho(static_cast<std::size_t>(m));
   for (int i = std::max(from, 0); i < m; ++i) {
+    // One BTRAN per row: on a large basis this is seconds, so it watches the
+    // deadline; rows left when it passes get the weight 1 (the solve then
+    // stops at its first time check).
+    if ((i - from) % 64 == 63 && time_is_up()) {
+      for (int k = i; k < m; ++k) dse[static_cast<std::size_t>(k)] = 1.0;
+      return;
+    }
     std::fill(rho.begin(), rho.end(), 0.0);
     rho[static_cast<std::size_t>(i)] = 1.0;
     factor.btran(rho);
