@@ -5,6 +5,7 @@
 // When the best route of a pass repeats nothing, it is optimal; otherwise
 // what it repeats becomes critical and the next pass starts.
 #include <algorithm>
+#include <optional>
 #include <cmath>
 #include <memory>
 #include <string>
@@ -103,8 +104,6 @@ class DpSolver final : public Backend<DpOptions> {
 Result DpSolver::do_solve(const Problem& p, const SolveOptions& opt, const DpOptions& o, const Deadline& clock) {
   Result res;
   const int obj = reward_objective(p);
-  const dp::Instance in = dp::prepare(p);
-  res.stats["visits_kept"] = in.n;
 
   // The incumbent: the empty route, the caller's schedule, a primal start.
   dp::Incumbent inc;
@@ -113,9 +112,10 @@ Result DpSolver::do_solve(const Problem& p, const SolveOptions& opt, const DpOpt
     const double v = evaluate_objectives(p, s)[static_cast<std::size_t>(obj)];
     if (!inc.has || v > inc.value) inc.has = true, inc.value = v, inc.schedule = s;
   };
-  if (in.direct) offer(Schedule{{Route{}}});
   if (opt.incumbent) offer(*opt.incumbent);
-  if (o.primal_start != "none" && in.n > 0)
+  // The primal start first: when the limit runs out while the instance is
+  // prepared (O(n^2)), its schedule is the answer.
+  if (o.primal_start != "none" && !p.visits.empty())
     if (auto h = collaborators_.make_heuristic(o.primal_start)) {
       SolveOptions sub;
       sub.seed = opt.seed;
@@ -127,6 +127,22 @@ Result DpSolver::do_solve(const Problem& p, const SolveOptions& opt, const DpOpt
       if (has_schedule(hr)) offer(hr.schedule);
       if (inc.has) res.stats["primal_start_reward"] = inc.value;
     }
+  std::optional<dp::Instance> prepared;
+  try {
+    prepared.emplace(dp::prepare(p, &clock));
+  } catch (const dp::PrepareInterrupted&) {
+    const std::string why = "the time limit ran out while the instance was being prepared";
+    if (!inc.has) return no_schedule(name(), Status::time_limit, why);
+    Result r;
+    r.status = Status::time_limit;
+    r.schedule = inc.schedule;
+    r.objective = evaluate_objectives(p, inc.schedule);
+    r.message = why + "; the schedule is the best start's";
+    return r;
+  }
+  const dp::Instance& in = *prepared;
+  res.stats["visits_kept"] = in.n;
+  if (in.direct) offer(Schedule{{Route{}}});
 
   const dp::CompletionBound cb = o.completion_bound ? dp::backward_bound(in, clock, o.label_limit) : dp::window_bound(in);
   res.stats["backward_labels"] = static_cast<double>(cb.labels());

@@ -18,7 +18,12 @@ namespace {
 // allowed); l[i]: latest start from which some path still reaches the end
 // in time. Both by label setting (Dijkstra-like, O(m^2)): the steps
 // sep(i, j) >= 0, and a later arrival never helps (waiting is allowed).
-void windows(const Problem& p, std::vector<double>& e, std::vector<double>& l) {
+// Every 32 steps of an O(n) loop body: has the clock run out?
+void watch(const Deadline* clock, std::size_t k) {
+  if (clock && (k & 31) == 0 && clock->expired()) throw PrepareInterrupted{};
+}
+
+void windows(const Problem& p, std::vector<double>& e, std::vector<double>& l, const Deadline* clock) {
   const Robot& r = p.robots[0];
   const std::size_t m = p.visits.size();
   auto sep = [&](std::size_t a, std::size_t b) { return p.visits[a].duration + p.t(p.visits[a].to, p.visits[b].from); };
@@ -31,6 +36,7 @@ void windows(const Problem& p, std::vector<double>& e, std::vector<double>& l) {
   }
   std::vector<char> done(m, 0);
   for (std::size_t k = 0; k < m; ++k) {
+    watch(clock, k);
     std::size_t u = m;
     for (std::size_t a = 0; a < m; ++a)
       if (!done[a] && (u == m || e[a] < e[u])) u = a;
@@ -41,6 +47,7 @@ void windows(const Problem& p, std::vector<double>& e, std::vector<double>& l) {
   }
   std::fill(done.begin(), done.end(), 0);
   for (std::size_t k = 0; k < m; ++k) {
+    watch(clock, k);
     std::size_t u = m;
     for (std::size_t a = 0; a < m; ++a)
       if (!done[a] && (u == m || l[a] > l[u])) u = a;
@@ -53,7 +60,7 @@ void windows(const Problem& p, std::vector<double>& e, std::vector<double>& l) {
 
 }  // namespace
 
-Instance prepare(const Problem& p) {
+Instance prepare(const Problem& p, const Deadline* clock) {
   Instance in;
   in.p = &p;
   const Robot& r = p.robots[0];
@@ -61,7 +68,7 @@ Instance prepare(const Problem& p) {
   in.t_end = r.t_end;
   in.direct = r.t_begin + p.t(r.start, r.end) <= r.t_end + kEps;
   std::vector<double> e, l;
-  windows(p, e, l);
+  windows(p, e, l, clock);
   // Every visit some route can hold is kept, whatever its reward: a visit
   // without reward can still be the only way to the end in time.
   std::map<int, int> group_resource;
@@ -98,6 +105,7 @@ Instance prepare(const Problem& p) {
   in.first_arrival.resize(n);
   in.to_end.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
+    watch(clock, i);
     const Visit& a = p.visits[static_cast<std::size_t>(in.visit[i])];
     in.first_arrival[i] = r.t_begin + p.t(r.start, a.from);
     in.to_end[i] = a.duration + p.t(a.to, r.end);
@@ -108,6 +116,7 @@ Instance prepare(const Problem& p) {
   in.pred.assign(n, {});
   for (int i = 0; i < in.n; ++i)
     for (int j = 0; j < in.n; ++j) {
+      if (j == 0) watch(clock, static_cast<std::size_t>(i));
       const auto ui = static_cast<std::size_t>(i), uj = static_cast<std::size_t>(j);
       if (in.e[ui] + in.s(i, j) > in.l[uj] + kEps) continue;  // j cannot follow i in time
       in.succ[ui].push_back(j);
@@ -117,6 +126,7 @@ Instance prepare(const Problem& p) {
   // their visits elementary would repeat them forever at no time cost.
   in.zero_cycle.assign(n, 0);
   for (int i = 0; i < in.n; ++i) {
+    watch(clock, static_cast<std::size_t>(i));
     std::vector<char> seen(n, 0);
     std::vector<int> stack = {i};
     bool cycle = false;

@@ -47,8 +47,10 @@ struct Instance {
 
 /// Effective windows (label setting over every path of visits, forward and
 /// backward), the visits that fit, resources and the zero-time cycles.
-/// Precondition: one robot, a finite interval.
-Instance prepare(const Problem& p);
+/// Precondition: one robot, a finite interval. O(n^2): with a clock, it
+/// throws PrepareInterrupted once the clock has run out.
+struct PrepareInterrupted {};
+Instance prepare(const Problem& p, const Deadline* clock = nullptr);
 
 /// Upper bound on r_w plus everything collectable after w when w starts at
 /// s: the backward labeling of the relaxation without any elementarity (a
