@@ -47,8 +47,13 @@ std::string errno_text() { return std::strerror(errno); }
 }  // namespace
 
 std::vector<JsonLine> read_jsonl(const std::string& path, const std::function<void(const std::string&)>& note) {
+  return parse_jsonl_text(read_file_bytes(path), path, note);
+}
+
+std::vector<JsonLine> parse_jsonl_text(const std::string& text, const std::string& source,
+                                       const std::function<void(const std::string&)>& note) {
   std::vector<JsonLine> out;
-  parse_lines(read_file_bytes(path), path, out, note);
+  parse_lines(text, source, out, note);
   return out;
 }
 

@@ -318,23 +318,66 @@ std::vector<FamilyTable> summarize(const std::vector<ojson>& records, double shi
   return tables;
 }
 
-int report(const ReportOptions& opt) {
-  auto say = [](const std::string& s) { std::cerr << "bench report: " << s << '\n'; };
-  std::vector<ojson> recs;
+namespace {
+
+// Runs `f` on the records; a JSON type error (a field of the wrong type) is
+// located by running `f` on each record alone, and becomes an InputError.
+template <class F>
+auto with_field_errors(const RecordSet& set, F&& f) -> decltype(f(set.records)) {
+  try {
+    return f(set.records);
+  } catch (const nlohmann::json::exception& e) {
+    for (std::size_t i = 0; i < set.records.size(); ++i) {
+      try {
+        (void)f(std::vector<ojson>{set.records[i]});
+      } catch (const nlohmann::json::exception& one) {
+        throw InputError(set.source + ": line " + std::to_string(set.lines[i]) + ": a field has the wrong type (" +
+                         one.what() + ")");
+      } catch (const InputError&) {
+      }
+    }
+    throw InputError(set.source + ": a record field has the wrong type (" + std::string(e.what()) + ")");
+  }
+}
+
+}  // namespace
+
+RecordSet report_records(std::vector<JsonLine> lines, const std::string& source) {
+  RecordSet set;
+  set.source = source;
   std::set<std::string> seen;
-  std::size_t dups = 0;
-  for (auto& l : read_jsonl(opt.input, say)) {
-    if (l.value.value("format", "") != "exsched-bench-result")
-      throw InputError(opt.input + ": line " + std::to_string(l.line) + ": not an exsched-bench-result record");
-    if (!seen.insert(l.value.value("job", "")).second) {
-      ++dups;
+  for (auto& l : lines) {
+    const auto at = [&] { return source + ": line " + std::to_string(l.line) + ": "; };
+    const auto format = l.value.find("format");
+    if (format == l.value.end() || *format != "exsched-bench-result")
+      throw InputError(at() + "not an exsched-bench-result record");
+    const auto job = l.value.find("job");
+    if (job != l.value.end() && !job->is_string()) throw InputError(at() + "job: expected a string (the job id)");
+    if (!seen.insert(job == l.value.end() ? std::string() : job->get<std::string>()).second) {
+      ++set.duplicates;
       continue;
     }
-    recs.push_back(std::move(l.value));
+    set.records.push_back(std::move(l.value));
+    set.lines.push_back(l.line);
   }
-  if (dups) say(std::to_string(dups) + " duplicate job record(s) ignored (first kept)");
+  return set;
+}
+
+std::vector<FamilyTable> summarize(const RecordSet& set, double time_shift_s) {
+  return with_field_errors(set, [&](const std::vector<ojson>& r) { return summarize(r, time_shift_s); });
+}
+
+std::vector<Table> make_view(const RecordSet& set, const ViewOptions& o) {
+  return with_field_errors(set, [&](const std::vector<ojson>& r) { return make_view(r, o); });
+}
+
+static int report_unguarded(const ReportOptions& opt) {
+  auto say = [](const std::string& s) { std::cerr << "bench report: " << s << '\n'; };
+  const RecordSet set = report_records(read_jsonl(opt.input, say), opt.input);
+  const std::vector<ojson>& recs = set.records;
+  if (set.duplicates) say(std::to_string(set.duplicates) + " duplicate job record(s) ignored (first kept)");
   if (opt.view.view != "families") {
-    const auto tables = make_view(recs, opt.view);
+    const auto tables = make_view(set, opt.view);
     std::cout << "exsched bench report: " << opt.input << " (" << recs.size() << " records; view " << opt.view.view
               << ")\n" << table_text(tables);
     std::cout.flush();
@@ -350,7 +393,7 @@ int report(const ReportOptions& opt) {
     }
     return 0;
   }
-  const auto tables = summarize(recs, opt.time_shift_s);
+  const auto tables = summarize(set, opt.time_shift_s);
   std::cout << "exsched bench report: " << opt.input << " (" << recs.size() << " records; time = solve time, sgm shift "
             << fmt_num(opt.time_shift_s) << " s)\n";
   print_text(std::cout, tables);
@@ -365,6 +408,14 @@ int report(const ReportOptions& opt) {
     return 1;
   }
   return 0;
+}
+
+int report(const ReportOptions& opt) {
+  try {
+    return report_unguarded(opt);
+  } catch (const nlohmann::json::exception& e) {  // a field read outside summarize and make_view
+    throw InputError(opt.input + ": a record field has the wrong type (" + std::string(e.what()) + ")");
+  }
 }
 
 }  // namespace exsched::runner

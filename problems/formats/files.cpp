@@ -10,6 +10,7 @@
 #include <system_error>
 
 #include "exsched/problem/formats.hpp"
+#include "exsched/problem/formats_text.hpp"
 #include "json_fields.hpp"
 
 namespace exsched {
@@ -56,7 +57,10 @@ Format format_from_string(const std::string& s) {
 }
 
 Problem read_problem(const std::string& path, Format format, int optw_decimals) {
-  const std::string text = read_text_file(path);
+  return parse_problem_text(read_text_file(path), path, format, optw_decimals);
+}
+
+Problem parse_problem_text(const std::string& text, const std::string& path, Format format, int optw_decimals) {
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw InputError(path + ": empty file");
   if (format == Format::automatic) format = detect(text);
   switch (format) {
@@ -74,8 +78,10 @@ Problem read_problem(const std::string& path, Format format, int optw_decimals) 
   return read_optw(in, path, optw_decimals);
 }
 
-nlohmann::json read_json_file(const std::string& path) {
-  return formats_detail::parse_json_text(read_text_file(path), path);
+nlohmann::json read_json_file(const std::string& path) { return parse_json_text(read_text_file(path), path); }
+
+nlohmann::json parse_json_text(const std::string& text, const std::string& source) {
+  return formats_detail::parse_json_text(text, source);
 }
 
 void write_file_atomically(const std::string& path, const std::string& content) {

@@ -1,6 +1,7 @@
 // Every file of tests/data/bad/ is rejected with its specific one-line message,
 // both by read_problem() and by `exsched info FILE` (exit code 2, one line on
-// stderr). The table must cover the whole folder.
+// stderr). The table must cover the whole folder except the results files
+// (*.jsonl), which tests/bench/bad_results_test.cpp covers.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -147,7 +148,7 @@ TEST(BadInputsTable, CoversTheWholeFolder) {
   for (const BadInput& b : kBadInputs) EXPECT_TRUE(listed.insert(b.file).second) << "twice: " << b.file;
   std::set<std::string> present;
   for (const auto& e : fs::directory_iterator(testing::source_path("tests/data/bad")))
-    present.insert(e.path().filename().string());
+    if (e.path().extension() != ".jsonl") present.insert(e.path().filename().string());
   EXPECT_EQ(listed, present);
   EXPECT_GE(present.size(), 15u);
 }

@@ -19,6 +19,9 @@ struct JsonLine {
 /// (with a note) when it is not valid JSON... or even when it is: a record is
 /// only final once its newline is written. A missing file is an InputError.
 std::vector<JsonLine> read_jsonl(const std::string& path, const std::function<void(const std::string&)>& note);
+/// read_jsonl on a file's content already in memory; `source` names it in messages.
+std::vector<JsonLine> parse_jsonl_text(const std::string& text, const std::string& source,
+                                       const std::function<void(const std::string&)>& note);
 
 /// The runner's results file, opened for appending and locked (flock) so two
 /// runners never write one file. A torn tail is cut off (ftruncate) before the

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "exsched/runner/jsonl.hpp"
 #include "exsched/runner/views.hpp"
 
 namespace exsched::runner {
@@ -45,6 +46,23 @@ double shifted_geometric_mean(const std::vector<double>& times, double shift);
 /// labels whose mean objective vector over their valid runs is
 /// lexicographically best (ties all win).
 std::vector<FamilyTable> summarize(const std::vector<nlohmann::ordered_json>& records, double time_shift_s);
+
+/// The records of a results file as `bench report` reads them: every line
+/// must be an exsched-bench-result record; of several records of one job id
+/// the first is kept (`duplicates` counts the others).
+struct RecordSet {
+  std::string source;                          // the file, for messages
+  std::vector<nlohmann::ordered_json> records;
+  std::vector<std::size_t> lines;              // each record's line in `source`
+  std::size_t duplicates = 0;
+};
+RecordSet report_records(std::vector<JsonLine> lines, const std::string& source);
+
+/// summarize and make_view on a record set. A record whose field has the
+/// wrong type (hand-edited or corrupted) is an InputError naming the file
+/// and the first line that shows it, never an internal error.
+std::vector<FamilyTable> summarize(const RecordSet& set, double time_shift_s);
+std::vector<Table> make_view(const RecordSet& set, const ViewOptions& o);
 
 struct ReportOptions {
   std::string input;

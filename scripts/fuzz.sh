@@ -1,0 +1,98 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer targets (clang, -fsanitize=fuzzer,address,undefined; the
+# fuzz preset) and runs each for SECONDS (default 60), two at a time.
+#   ./scripts/fuzz.sh [SECONDS] [TARGET...]     targets: optw tsptw problem_json
+#                                               solution_json suite_json results_jsonl check
+# Corpora grow in build/fuzz/corpus/TARGET (kept between runs); seeds come from
+# tests/data, tests/fuzz/seeds, suites/, results/ and, when present,
+# ../shared/instances (or $EXSCHED_DATA), linked under build/fuzz/seeds, never
+# copied into the repository. A finding (crash, sanitizer report, an exception
+# other than InputError, a message that is not one line) is saved as
+# build/fuzz/findings/TARGET/crash-*; the script then prints how to replay it
+# and exits 1. docs/reliability.md describes the targets.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root="$(pwd)"
+seconds="${1:-60}"
+shift || true
+[[ "$seconds" =~ ^[1-9][0-9]*$ ]] || { echo "fuzz.sh: SECONDS must be a positive integer, got '$seconds'" >&2; exit 2; }
+all=(optw tsptw problem_json solution_json suite_json results_jsonl check)
+targets=("$@")
+[ ${#targets[@]} -gt 0 ] || targets=("${all[@]}")
+for t in "${targets[@]}"; do
+  [[ " ${all[*]} " == *" $t "* ]] || { echo "fuzz.sh: unknown target '$t' (known: ${all[*]})" >&2; exit 2; }
+done
+parallel="${FUZZ_PARALLEL:-2}"
+
+echo "== build (fuzz)"
+cmake --preset fuzz >/dev/null
+cmake --build --preset fuzz -j "${EXSCHED_JOBS:-$(nproc)}"
+
+out="$root/build/fuzz"
+data="${EXSCHED_DATA:-$root/../shared/instances}"
+[ -d "$data" ] || { echo "fuzz.sh: no data folder at $data: seeding from tests/data only"; data=""; }
+
+# seed DIR FILE...: symbolic links to the seed files (the names keep their folder).
+seed() {
+  local dir="$1"; shift
+  mkdir -p "$dir"
+  local f
+  for f in "$@"; do
+    [ -f "$f" ] || continue
+    ln -sf "$(realpath "$f")" "$dir/$(realpath --relative-to="$root/.." "$f" | tr / _)"
+  done
+}
+rm -rf "$out/seeds"
+shopt -s nullglob globstar
+seed "$out/seeds/optw" tests/data/good/*.txt tests/data/bad/optw_* tests/data/bad/empty.txt
+[ -z "$data" ] || seed "$out/seeds/optw" "$data"/optw/**/*.txt
+seed "$out/seeds/tsptw" tests/data/good/*.tsptw tests/data/bad/tsptw_*
+seed "$out/seeds/problem_json" tests/data/bad/json_* tests/data/bad/whitespace_only.json problems/examples/*.json
+seed "$out/seeds/solution_json" tests/fuzz/seeds/solution_json/*
+seed "$out/seeds/suite_json" suites/*.json
+seed "$out/seeds/results_jsonl"
+for f in results/**/*.jsonl; do  # the first records of each results file (whole files are large)
+  head -n 12 "$f" >"$out/seeds/results_jsonl/$(echo "$f" | tr / _)"
+done
+seed "$out/seeds/check"
+
+run_one() {
+  local t="$1" log="$out/logs/$1.log"
+  mkdir -p "$out/corpus/$t" "$out/findings/$t" "$out/logs"
+  local start end
+  start="$(date +%s)"
+  # -timeout: one input taking 10 s is a finding (a hang); -rss_limit_mb: so is 2 GB.
+  /usr/bin/time -f "%U %S" -o "$out/logs/$t.time" \
+    "$out/bin/fuzz_$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+      -artifact_prefix="$out/findings/$t/" "$out/corpus/$t" "$out/seeds/$t" >"$log" 2>&1 || true
+  end="$(date +%s)"
+  local cpu execs cov crashes
+  cpu="$(awk '{printf "%.0f", $1 + $2}' "$out/logs/$t.time" 2>/dev/null || echo '?')"
+  execs="$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)"
+  cov="$(grep -o 'cov: [0-9]*' "$log" | tail -1 | cut -d' ' -f2)"
+  crashes=$(find "$out/findings/$t" -type f | wc -l)
+  printf 'fuzz %-14s %4ss wall %5ss cpu  %9s execs  cov %5s  corpus %5s  findings %s\n' "$t" "$((end - start))" \
+    "$cpu" "${execs:-?}" "${cov:-?}" "$(find "$out/corpus/$t" -type f | wc -l)" "$crashes"
+}
+
+echo "== fuzz (${seconds} s per target, $parallel at a time)"
+pids=()
+for t in "${targets[@]}"; do
+  rm -f "$out/findings/$t"/* 2>/dev/null || true
+  run_one "$t" &
+  pids+=($!)
+  if [ ${#pids[@]} -ge "$parallel" ]; then wait "${pids[0]}"; pids=("${pids[@]:1}"); fi
+done
+for p in "${pids[@]}"; do wait "$p"; done
+
+status=0
+for t in "${targets[@]}"; do
+  for f in "$out/findings/$t"/*; do
+    status=1
+    echo "fuzz.sh: FINDING in $t: $f"
+    echo "  replay: $out/bin/fuzz_$t '$f'    (log: $out/logs/$t.log)"
+    grep -m1 -E 'ERROR|fuzz finding|runtime error' "$out/logs/$t.log" | sed 's/^/  /' || true
+  done
+done
+[ $status -eq 0 ] && echo "== fuzz: no findings (${#targets[@]} targets)"
+exit $status
