@@ -3,7 +3,7 @@
 # on ssh workers (--sshloginfile) -- then merges the shard files into one.
 #
 #   scripts/sweep-parallel.sh SUITE OUT.jsonl [--shards N] [--workers W] [--jobs-per-shard J]
-#                             [--sshloginfile FILE] [--exsched PATH] [--data DIR]
+#                             [--sshloginfile FILE] [--exsched PATH] [--data DIR] [--allow-commands]
 #
 #   --shards N          slices of the job list (default: W); shard K runs `bench run --shard K/N`
 #   --workers W         shards run at once on each machine (default: nproc)
@@ -12,13 +12,14 @@
 #                       Every worker must see the same paths (shared file system) and have exsched built there.
 #   --exsched PATH      the binary (default: build/release/bin/exsched of this checkout)
 #   --data DIR          passed on to `bench run --data`
+#   --allow-commands    passed on to `bench run`: the suite's `command` entries may run (docs/bench.md)
 #
 # Shard files go to OUT.shards/shard-K-of-N.jsonl. Re-running the same command
 # resumes every shard where it stopped. The merge runs even when a shard failed
 # (it joins what exists); the exit code is then non-zero.
 set -euo pipefail
 repo="$(cd "$(dirname "$0")/.." && pwd)"
-usage() { sed -n '2,20p' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
+usage() { sed -n '2,19p' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
 [ $# -ge 2 ] || usage
 suite="$(realpath "$1")"; out="$(realpath -m "$2")"; shift 2
 workers="$(nproc)"; shards=""; per_shard=1; sshlogin=""; exsched="$repo/build/release/bin/exsched"; data=()
@@ -30,6 +31,7 @@ while [ $# -gt 0 ]; do
     --sshloginfile) sshlogin="$(realpath "$2")"; shift 2 ;;
     --exsched) exsched="$(realpath "$2")"; shift 2 ;;
     --data) data=(--data "$(realpath "$2")"); shift 2 ;;
+    --allow-commands) data+=(--allow-commands); shift ;;
     -h|--help) usage ;;
     *) echo "sweep-parallel.sh: unknown argument '$1'" >&2; exit 2 ;;
   esac

@@ -26,6 +26,7 @@
 # The binary is $EXSCHED (default: build/release/bin/exsched of the checkout the
 # job was submitted from); $EXSCHED_DATA names the data folder as for `bench run`.
 # Give each task as many --cpus-per-task as its --jobs (set JOBS_PER_SHARD).
+# EXSCHED_ALLOW_COMMANDS=1 passes --allow-commands (a suite with `command` entries, docs/bench.md).
 set -euo pipefail
 repo="${EXSCHED_REPO:-$(cd "$(dirname "$0")/.." && pwd)}"
 if [ -n "${SLURM_JOB_ID:-}" ] && [ -z "${EXSCHED_REPO:-}" ]; then
@@ -54,7 +55,9 @@ case "$mode" in
     k="${SLURM_ARRAY_TASK_ID:?not inside a Slurm array task (SLURM_ARRAY_TASK_ID unset)}"
     n="${SLURM_ARRAY_TASK_COUNT:-${SHARDS:?set SHARDS or run as an array task}}"
     mkdir -p "$2"
-    exec "$exsched" bench run "$1" -o "$2/shard-$k-of-$n.jsonl" --shard "$k/$n" --jobs "${JOBS_PER_SHARD:-1}"
+    allow=()
+    [ "${EXSCHED_ALLOW_COMMANDS:-0}" = 1 ] && allow=(--allow-commands)
+    exec "$exsched" bench run "$1" -o "$2/shard-$k-of-$n.jsonl" --shard "$k/$n" --jobs "${JOBS_PER_SHARD:-1}" "${allow[@]}"
     ;;
   merge)
     [ $# -eq 1 ] || die "usage: merge OUTDIR"

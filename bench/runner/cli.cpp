@@ -37,6 +37,8 @@ void add_bench(CLI::App& app, int& exit_code) {
   run->add_option("--jobs,-j", ro.jobs, "jobs run in parallel")->capture_default_str()->check(CLI::Range(1, 1024));
   run->add_option("--shard", shard, "run only the slice K/N of the job list (index % N == K-1)")->capture_default_str();
   run->add_option("--data", data, "data folder (default: $EXSCHED_DATA, else ../shared/instances beside the source)");
+  run->add_flag("--allow-commands", ro.allow_commands,
+                "run a suite whose backends name a `command` (programs of the suite's author, run with your rights)");
   run->add_flag("--list", ro.list_only, "print the shard's job list (index, job id, family, instance, backend, seed, done) and exit");
   run->callback([code] {
     ro.shard = parse_shard(shard);

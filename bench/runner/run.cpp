@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
@@ -122,10 +123,41 @@ std::optional<std::string> resolve_data_dir(const std::optional<std::string>& fl
   return std::nullopt;
 }
 
+std::vector<std::string> suite_commands(const Suite& suite) {
+  std::vector<std::string> out;
+  for (const BackendEntry& b : suite.backends) {
+    if (b.command.empty()) continue;
+    std::string line;
+    for (const std::string& a : b.command) {
+      const bool plain = !a.empty() && a.find_first_of(" \t\n'\"\\$`;&|<>()*?[]{}~#") == std::string::npos;
+      std::string q = a;
+      if (std::any_of(a.begin(), a.end(), [](char ch) { return static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f; })) {
+        q = nlohmann::json(a).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);  // one line: \n, \t escaped
+      } else if (!plain) {
+        q = "'";
+        for (char ch : a) q += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
+        q += "'";
+      }
+      line += (line.empty() ? "" : " ") + q;
+    }
+    if (std::find(out.begin(), out.end(), line) == out.end()) out.push_back(line);
+  }
+  return out;
+}
+
 int run_suite(const RunOptions& opt) {
   const bool terminal = ::isatty(STDERR_FILENO) == 1;
   auto say = [](const std::string& s) { std::cerr << s << '\n'; };
   const Suite suite = read_suite(opt.suite_path);
+  // A suite is code: its command entries run programs with the user's rights.
+  const std::vector<std::string> commands = suite_commands(suite);
+  if (!commands.empty() && !opt.allow_commands && !opt.list_only) {
+    const auto first = std::find_if(suite.backends.begin(), suite.backends.end(),
+                                    [](const BackendEntry& b) { return !b.command.empty(); });
+    throw InputError(opt.suite_path + ": " + first->where + ".command: the suite runs its own programs (" +
+                     std::to_string(commands.size()) + " command(s), first: " + commands.front() +
+                     "); read them, then pass --allow-commands to run it");
+  }
   const auto data = resolve_data_dir(opt.data_dir, say);
   const fs::path results(opt.results_path);
   const fs::path dir = results.has_parent_path() ? results.parent_path() : fs::path(".");
@@ -171,6 +203,8 @@ int run_suite(const RunOptions& opt) {
         " are not jobs of this suite and shard; kept as they are");
   if (suite.backends.front().limits.memory_mb > 0 && built_with_asan())
     say("bench: AddressSanitizer build: RLIMIT_AS left unset, memory_mb enforced on the resident size only");
+
+  for (const std::string& c : commands) say("bench: runs command: " + c);
 
   const fs::path work = fs::path(results.string() + ".work");
   fs::create_directories(work);

@@ -32,7 +32,7 @@ TEST(BenchRun, KilledPartWayAndResumedGivesExactlyOneLinePerJob) {
   ASSERT_EQ(expected.size(), 16u);
 
   const pid_t pid = spawn({exsched::testing::cli_path(), "bench", "run", (tmp / "s.json").string(), "-o",
-                           results.string(), "--jobs", "2"},
+                           results.string(), "--jobs", "2", "--allow-commands"},
                           tmp / "bg.out", tmp / "bg.err");
   ASSERT_GT(pid, 0);
   // Kill it once a few records are in, while others are running.
@@ -50,7 +50,7 @@ TEST(BenchRun, KilledPartWayAndResumedGivesExactlyOneLinePerJob) {
     std::ofstream out(results, std::ios::app | std::ios::binary);
     out << R"({"format":"exsched-bench-result","version":1,"job":"dead)";
   }
-  const Ran resumed = cli({"bench", "run", (tmp / "s.json").string(), "-o", results.string(), "--jobs", "2"}, tmp.path());
+  const Ran resumed = cli({"bench", "run", (tmp / "s.json").string(), "-o", results.string(), "--jobs", "2", "--allow-commands"}, tmp.path());
   ASSERT_EQ(resumed.code, 0) << resumed.err;
   EXPECT_NE(resumed.err.find("torn last line"), std::string::npos) << resumed.err;
   const auto recs = read_records(results);  // throws if any line is not JSON
@@ -61,7 +61,7 @@ TEST(BenchRun, KilledPartWayAndResumedGivesExactlyOneLinePerJob) {
     EXPECT_TRUE(r["check"]["valid"].get<bool>()) << r.dump();
   }
   // A third run has nothing left to do and writes nothing.
-  const Ran again = cli({"bench", "run", (tmp / "s.json").string(), "-o", results.string()}, tmp.path());
+  const Ran again = cli({"bench", "run", (tmp / "s.json").string(), "-o", results.string(), "--allow-commands"}, tmp.path());
   ASSERT_EQ(again.code, 0) << again.err;
   EXPECT_EQ(read_records(results).size(), 16u);
   EXPECT_NE(again.err.find("16 already in"), std::string::npos) << again.err;
@@ -88,7 +88,7 @@ TEST(BenchRun, CrashesHangsAndMemoryExhaustionAreRecordedAndTheSweepFinishes) {
   write_text(tmp / "s.json", suite);
   const auto results = tmp / "r.jsonl";
   const auto t0 = std::chrono::steady_clock::now();
-  const Ran r = cli({"bench", "run", (tmp / "s.json").string(), "-o", results.string(), "--jobs", "2"}, tmp.path());
+  const Ran r = cli({"bench", "run", (tmp / "s.json").string(), "-o", results.string(), "--jobs", "2", "--allow-commands"}, tmp.path());
   const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_LT(took, 30.0);
@@ -208,13 +208,41 @@ TEST(BenchRun, ResultsFileIsLockedAndItsTornTailCutBeforeAppending) {
   EXPECT_THROW(runner::ResultsWriter(path, [](const std::string&) {}), InputError);
 }
 
+// A suite is code: command entries run only with --allow-commands, and then
+// each distinct command is printed once before the first job.
+TEST(BenchRun, CommandEntriesNeedAllowCommandsAndArePrintedOnce) {
+  Scratch tmp;
+  write_text(tmp / "s.json", slow_suite(3, 0.0));
+  const auto results = tmp / "out" / "r.jsonl";
+  const Ran refused = cli({"bench", "run", (tmp / "s.json").string(), "-o", results.string()}, tmp.path());
+  EXPECT_EQ(refused.code, 2);
+  ASSERT_FALSE(refused.err.empty());
+  EXPECT_EQ(refused.err.find('\n'), refused.err.size() - 1) << "not one line:\n" << refused.err;
+  const std::string command = fake() + " delay " + std::to_string(0.0) + " " + exsched::testing::cli_path();
+  EXPECT_NE(refused.err.find((tmp / "s.json").string() + ": backends[0].command: the suite runs its own programs (1 "
+                             "command(s), first: " + command + "); read them, then pass --allow-commands to run it"),
+            std::string::npos) << refused.err;
+  EXPECT_FALSE(fs::exists(results)) << "refused, yet the results file was created";
+  // Listing runs nothing, so it needs no flag.
+  EXPECT_EQ(cli({"bench", "run", (tmp / "s.json").string(), "-o", results.string(), "--list"}, tmp.path()).code, 0);
+
+  const Ran r = cli({"bench", "run", (tmp / "s.json").string(), "-o", results.string(), "--allow-commands"}, tmp.path());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string line = "bench: runs command: " + command + "\n";
+  const auto at = r.err.find(line);
+  ASSERT_NE(at, std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find(line, at + 1), std::string::npos) << "printed twice:\n" << r.err;
+  EXPECT_LT(at, r.err.find("bench: [1/3] ")) << "printed after the first job:\n" << r.err;
+  EXPECT_EQ(read_records(results).size(), 3u);
+}
+
 TEST(BenchRun, OnATerminalTheProgressIsOneRewrittenLine) {
   if (std::system("command -v script >/dev/null 2>&1") != 0) GTEST_SKIP() << "skipped: util-linux `script` absent";
   Scratch tmp;
   write_text(tmp / "s.json", slow_suite(4, 0.3));
   // script(1) gives the runner a pseudo-terminal; its transcript is the terminal's output.
   const std::string cmd = exsched::testing::cli_path() + " bench run " + (tmp / "s.json").string() + " -o " +
-                          (tmp / "r.jsonl").string();
+                          (tmp / "r.jsonl").string() + " --allow-commands";
   const Ran r = run({"/usr/bin/script", "-qec", cmd, (tmp / "typescript").string()}, tmp.path());
   ASSERT_EQ(r.code, 0) << r.out << r.err;
   const std::string screen = read_text(tmp / "typescript");
@@ -223,7 +251,7 @@ TEST(BenchRun, OnATerminalTheProgressIsOneRewrittenLine) {
   EXPECT_EQ(screen.find("bench: [1/4]"), std::string::npos) << "no per-job log lines on a terminal";
   // Not on a terminal: one plain line per job.
   fs::remove(tmp / "r.jsonl");
-  const Ran plain = cli({"bench", "run", (tmp / "s.json").string(), "-o", (tmp / "r.jsonl").string()}, tmp.path());
+  const Ran plain = cli({"bench", "run", (tmp / "s.json").string(), "-o", (tmp / "r.jsonl").string(), "--allow-commands"}, tmp.path());
   ASSERT_EQ(plain.code, 0);
   EXPECT_NE(plain.err.find("bench: [4/4] "), std::string::npos) << plain.err;
   EXPECT_EQ(plain.err.find('\r'), std::string::npos);
