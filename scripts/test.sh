@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds, and runs the whole test suite (GoogleTest via ctest):
-# first the Release build, then every libFuzzer target for 20 s (scripts/fuzz.sh 20),
-# then the Debug build under AddressSanitizer + UndefinedBehaviorSanitizer.
+# first the Release build, then scripts/test-slurm.sh (a real one-node Slurm cluster) and
+# every libFuzzer target for 20 s (scripts/fuzz.sh 20), then the Debug build under
+# AddressSanitizer + UndefinedBehaviorSanitizer.
 #   ./scripts/test.sh            all of it
 #   ./scripts/test.sh release    Release only
 #   ./scripts/test.sh debug      Debug (ASan + UBSan) only
+#   ./scripts/test.sh slurm      the Slurm test (needs the Release build)
 #   ./scripts/test.sh fuzz       the fuzz targets, 20 s each ($FUZZ_SECONDS to change)
 # Tests that need ../shared/instances (or $EXSCHED_DATA) print "skipped: ..." when it is absent.
 set -euo pipefail
@@ -19,11 +21,13 @@ run_preset() {
   echo "== test ($preset)"
   ctest --preset "$preset" -j "$jobs" --timeout 900
 }
+run_slurm() { echo "== slurm"; ./scripts/test-slurm.sh; }
 run_fuzz() { ./scripts/fuzz.sh "${FUZZ_SECONDS:-20}"; }
 case "$which" in
-  all) run_preset release; run_fuzz; run_preset debug ;;
+  all) run_preset release; run_slurm; run_fuzz; run_preset debug ;;
   release|debug) run_preset "$which" ;;
+  slurm) run_slurm ;;
   fuzz) run_fuzz ;;
-  *) echo "test.sh: unknown argument '$which' (expected release, debug, fuzz or nothing)" >&2; exit 2 ;;
+  *) echo "test.sh: unknown argument '$which' (expected release, debug, slurm, fuzz or nothing)" >&2; exit 2 ;;
 esac
 echo "== all tests passed ($which)"
