@@ -10,7 +10,7 @@ PACKAGES=(
   coinor-libcbc-dev coinor-libclp-dev coinor-libcgl-dev coinor-libosi-dev coinor-libcoinutils-dev
   libglpk-dev glpk-utils
   python3-matplotlib parallel
-  clang libclang-rt-14-dev
+  clang libclang-rt-14-dev time
 )
 
 missing=()
