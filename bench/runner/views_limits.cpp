@@ -3,7 +3,8 @@
 // limit): jobs, the worst solve time over the limit (the clock the backend
 // answers for: from the call of solve, reading aside), the worst process
 // wall time over the limit (the runner's clock: start, reading, writing
-// included), and the jobs past the target solve time <= 1.05 x limit + 50 ms.
+// included), the jobs past the target solve time <= 1.05 x limit + 50 ms,
+// and the largest peak resident memory of a job.
 #include <map>
 #include <string>
 #include <utility>
@@ -16,7 +17,7 @@ namespace exsched::runner::views_detail {
 Table limits_table(const std::vector<ojson>& records) {
   struct Cell {
     std::size_t jobs = 0, over = 0, killed = 0;
-    double worst_solve = 0.0, worst_wall = 0.0;
+    double worst_solve = 0.0, worst_wall = 0.0, peak_mb = 0.0;
     std::string worst_instance;
   };
   std::vector<std::string> labels;
@@ -40,6 +41,7 @@ Table limits_table(const std::vector<ojson>& records) {
       c.worst_instance = r.value("instance", "?");
     }
     c.worst_wall = std::max(c.worst_wall, wall / *limit);
+    c.peak_mb = std::max(c.peak_mb, number(field(r, "peak_memory_mb")).value_or(0.0));
   }
   std::sort(limits.begin(), limits.end());
   Table t;
@@ -47,7 +49,8 @@ Table limits_table(const std::vector<ojson>& records) {
   t.head = {"backend"};
   for (double l : limits) {
     const std::string s = num(l) + " s";
-    for (const char* h : {"jobs", "worst solve/limit", "worst wall/limit", "past target", "killed", "worst on"})
+    for (const char* h :
+         {"jobs", "worst solve/limit", "worst wall/limit", "past target", "killed", "peak MB", "worst on"})
       t.head.push_back(s + ": " + h);
   }
   for (const std::string& label : labels) {
@@ -55,7 +58,7 @@ Table limits_table(const std::vector<ojson>& records) {
     for (double l : limits) {
       const auto it = cells.find({label, l});
       if (it == cells.end()) {
-        row.insert(row.end(), 6, "-");
+        row.insert(row.end(), 7, "-");
         continue;
       }
       const Cell& c = it->second;
@@ -64,12 +67,14 @@ Table limits_table(const std::vector<ojson>& records) {
       row.push_back(fmt("%.3f", c.worst_wall));
       row.push_back(num(static_cast<double>(c.over)));
       row.push_back(num(static_cast<double>(c.killed)));
+      row.push_back(fmt("%.0f", c.peak_mb));
       row.push_back(c.worst_instance);
     }
     t.rows.push_back(std::move(row));
   }
   t.notes.push_back("solve time: from the call of solve to its return (the child's solve_time_s); wall: the "
-                    "child process as the runner timed it (start, reading and writing included)");
+                    "child process as the runner timed it (start, reading and writing included); peak MB: the "
+                    "largest peak resident memory of a job (peak_memory_mb)");
   return t;
 }
 

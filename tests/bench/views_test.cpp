@@ -219,7 +219,8 @@ TEST(BenchViews, LimitsCountsJobsPastTheTargetPerBackendAndLimit) {
   auto job = [](const std::string& label, const std::string& inst, double limit, double solve, double wall,
                 bool killed) {
     ojson r = {{"label", label}, {"instance", inst}, {"family", "f"}, {"time_limit_s", limit},
-               {"wall_time_s", wall}, {"killed", killed ? ojson("time") : ojson(nullptr)}};
+               {"wall_time_s", wall}, {"killed", killed ? ojson("time") : ojson(nullptr)},
+               {"peak_memory_mb", 10.0 * limit + solve}};
     r["solve_time_s"] = killed ? ojson(nullptr) : ojson(solve);
     return r;
   };
@@ -238,6 +239,7 @@ TEST(BenchViews, LimitsCountsJobsPastTheTargetPerBackendAndLimit) {
   EXPECT_EQ(cell(t, 0, "1 s: worst on"), "y");
   EXPECT_EQ(cell(t, 0, "0.1 s: worst solve/limit"), "0.200");
   EXPECT_EQ(cell(t, 0, "0.1 s: past target"), "0");
+  EXPECT_EQ(cell(t, 0, "1 s: peak MB"), "11");  // the larger of 11.09 and 11.11
   // A killed job has no solve time: its wall time counts.
   EXPECT_EQ(cell(t, 1, "1 s: killed"), "1");
   EXPECT_EQ(cell(t, 1, "1 s: past target"), "1");
