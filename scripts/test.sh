@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds, and runs the whole test suite (GoogleTest via ctest):
-# first the Release build, then scripts/test-slurm.sh (a real one-node Slurm cluster) and
+# first the Release build, then scripts/kill-resume.sh (a sweep killed 20 times and resumed),
+# scripts/test-slurm.sh (a real one-node Slurm cluster) and
 # every libFuzzer target for 10 s (scripts/fuzz.sh 10), then the Debug build under
 # AddressSanitizer + UndefinedBehaviorSanitizer, then scripts/check-determinism.sh across
 # the Release and Debug builds.
@@ -27,6 +28,8 @@ run_fuzz() { ./scripts/fuzz.sh "${FUZZ_SECONDS:-10}"; }
 case "$which" in
   all)
     run_preset release
+    echo "== kill and resume (20 SIGKILLs of a sweep's runner)"
+    ./scripts/kill-resume.sh build/release/bin/exsched 20 1
     run_slurm
     run_fuzz
     run_preset debug
