@@ -16,6 +16,7 @@
 #include "exsched/solvers/log.hpp"
 #include "exsched/solvers/objective.hpp"
 #include "exsched/solvers/options.hpp"
+#include "exsched/solvers/primal_start.hpp"
 #include "exsched/solvers/solver.hpp"
 #include "labeling.hpp"
 
@@ -27,9 +28,7 @@ enum class Add { all, one };
 enum class Scope { route, cycle };
 
 struct DpOptions {
-  std::string primal_start = "ils";
-  double primal_start_time = 1.0;
-  long long primal_start_idle = 20;
+  PrimalStart start;
   long long label_limit = 4000000;
   Add dssr_add = Add::all;
   Scope dssr_memory = Scope::route;
@@ -70,14 +69,8 @@ class DpSolver final : public Backend<DpOptions> {
  private:
   static OptionTable<DpOptions> make_table(const Collaborators& c) {
     using O = DpOptions;
-    std::vector<std::string> starts = {"none"};
-    for (const std::string& n : c.heuristic_names()) starts.push_back(n);
     OptionTable<O> t;
-    t.text("primal-start", &O::primal_start, starts, "gap heuristic whose schedule is the first incumbent (none: no start)")
-        .number("primal-start-time", &O::primal_start_time, 0, 1e6,
-                "seconds at most for the primal start (also capped at 5% of the limit)")
-        .number("primal-start-idle", &O::primal_start_idle, 1, 1e9,
-                "the primal start stops after this many iterations without a better solution")
+    t.include(primal_start_table(c), &O::start)
         .number("label-limit", &O::label_limit, 1, 1e9,
                 "labels stored at once in one labeling pass (memory: about 60 bytes each); reaching it ends the "
                 "solve with status node_limit, the incumbent and the bound of the last finished pass")
@@ -115,16 +108,9 @@ Result DpSolver::do_solve(const Problem& p, const SolveOptions& opt, const DpOpt
   if (opt.incumbent) offer(*opt.incumbent);
   // The primal start first: when the limit runs out while the instance is
   // prepared (O(n^2)), its schedule is the answer.
-  if (o.primal_start != "none" && !p.visits.empty())
-    if (auto h = collaborators_.make_heuristic(o.primal_start)) {
-      SolveOptions sub;
-      sub.seed = opt.seed;
-      sub.log_level = LogLevel::quiet;
-      sub.time_limit_s = std::isfinite(opt.time_limit_s) ? std::min(o.primal_start_time, 0.05 * opt.time_limit_s)
-                                                         : o.primal_start_time;
-      sub.idle_limit = o.primal_start_idle;
-      const Result hr = h->solve(p, sub);
-      if (has_schedule(hr)) offer(hr.schedule);
+  if (!p.visits.empty())
+    if (const auto hr = run_primal_start(o.start, collaborators_, p, opt, name())) {
+      offer(hr->schedule);
       if (inc.has) res.stats["primal_start_reward"] = inc.value;
     }
   std::optional<dp::Instance> prepared;

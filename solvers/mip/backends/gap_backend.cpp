@@ -16,6 +16,7 @@
 #include "exsched/mip/write_model.hpp"
 #include "exsched/solvers/collaborators.hpp"
 #include "exsched/solvers/log.hpp"
+#include "exsched/solvers/primal_start.hpp"
 
 namespace exsched {
 
@@ -50,16 +51,6 @@ int reward_objective(const Problem& p) {
   return -1;
 }
 
-// Options for a gap heuristic run inside a mip solve: quiet, seeded, with a
-// time limit and the idle-iteration stop.
-SolveOptions heuristic_options(std::uint64_t seed, double time_limit_s, long long idle) {
-  SolveOptions sub;
-  sub.seed = seed;
-  sub.log_level = LogLevel::quiet;
-  sub.time_limit_s = time_limit_s;
-  sub.idle_limit = idle;
-  return sub;
-}
 
 // The tree's primal heuristic: the model's LP rounding, then a gap heuristic
 // (option polish, ils by default) started from the rounded route (a few milliseconds on a 100-visit OPTW file), so that
@@ -102,9 +93,7 @@ enum class Pricing { dse, devex };
 
 // Every option of the three backends; a field's initial value is its default.
 struct MipOptions {
-  std::string primal_start = "ils";
-  double primal_start_time = 1.0;
-  long long primal_start_idle = 20;
+  PrimalStart start;
   Formulation formulation = Formulation::automatic;
   double window_split = 0.0;
   // mip only
@@ -125,14 +114,8 @@ struct MipOptions {
 OptionTable<MipOptions> make_table(Engine engine, const Collaborators& c) {
   using O = MipOptions;
   const bool ours = engine == Engine::ours;
-  std::vector<std::string> starts = {"none"};
-  for (const std::string& n : c.heuristic_names()) starts.push_back(n);
   OptionTable<O> t;
-  t.text("primal-start", &O::primal_start, starts, "gap heuristic whose schedule starts the search (none: no start)")
-      .number("primal-start-time", &O::primal_start_time, 0, 1e6,
-              "seconds at most for the primal start (also capped at 5% of the limit)")
-      .number("primal-start-idle", &O::primal_start_idle, 1, 1e9,
-              "the primal start stops after this many iterations without a better solution (its max-no-improve)");
+  t.include(primal_start_table(c), &O::start);
   if (ours)
     t.choice("formulation", &O::formulation,
              {{"auto", Formulation::automatic}, {"big-m", Formulation::big_m}, {"time-flow", Formulation::time_flow},
@@ -281,18 +264,7 @@ Result MipGapSolver::do_solve(const Problem& p, const SolveOptions& opt, const M
   // both pay.
   // Primal start first: when the model cannot be built within the time
   // limit, its schedule is the answer (the limit counts from the call).
-  std::optional<Result> heuristic_start;
-  if (o.primal_start != "none") {
-    if (auto heuristic = collaborators_.make_heuristic(o.primal_start)) {
-      double limit = o.primal_start_time;
-      if (std::isfinite(opt.time_limit_s)) limit = std::min(limit, 0.05 * opt.time_limit_s);
-      heuristic_start = heuristic->solve(p, heuristic_options(opt.seed, limit, o.primal_start_idle));
-      if (!has_schedule(*heuristic_start)) {
-        log(opt.log_level, LogLevel::warning, name() + ": no primal start: " + heuristic_start->message);
-        heuristic_start.reset();
-      }
-    }
-  }
+  std::optional<Result> heuristic_start = run_primal_start(o.start, collaborators_, p, opt, name());
   std::optional<mip::GapModel> built;
   try {
     built.emplace(p, formulation, /*names=*/false, o.window_split, [&clock] { return clock.expired(); });
@@ -312,7 +284,7 @@ Result MipGapSolver::do_solve(const Problem& p, const SolveOptions& opt, const M
   const mip::GapModel& model = *built;
   const bool tf = model.formulation() == mip::GapFormulation::time_flow;
   const bool path_cuts = o.path_cuts == Switch::on || (o.path_cuts == Switch::automatic && tf);
-  const long long polish_idle = o.polish_idle > 0 ? o.polish_idle : tf ? 200 : o.primal_start_idle;
+  const long long polish_idle = o.polish_idle > 0 ? o.polish_idle : tf ? 200 : o.start.idle;
   bnb.strong_branching_candidates = o.strong_branching >= 0 ? o.strong_branching : tf ? 5 : 0;
   const int obj_index = reward_objective(p);
   res.stats["visits_kept"] = model.num_visits_kept();
