@@ -1,4 +1,6 @@
 # exsched::runner — `exsched bench`: suites, isolated jobs, JSON Lines results, reports.
+# tests/fuzz/CMakeLists.txt compiles the readers and the report (hash ... views_*)
+# again with coverage instrumentation: a new file of those goes there too.
 add_library(exsched_runner
   hash.cpp
   generate.cpp

@@ -18,7 +18,8 @@ add_library(exsched_fuzz_readers STATIC
   ${_runner}/jsonl.cpp
   ${_runner}/report.cpp
   ${_runner}/views.cpp
-  ${_runner}/views_latency.cpp)
+  ${_runner}/views_latency.cpp
+  ${_runner}/views_limits.cpp)
 target_include_directories(exsched_fuzz_readers PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${_runner}/include)
 target_compile_definitions(exsched_fuzz_readers PUBLIC EXSCHED_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_compile_options(exsched_fuzz_readers PRIVATE ${EXSCHED_FUZZ_FLAGS} -fsanitize=fuzzer-no-link)
