@@ -85,4 +85,6 @@ for job in sorted(one):
 print(len(one))
 EOF
 )
-echo "check-determinism: $solves solves identical over ${b:+3}${b:-2} runs (${b:+two builds, }timings aside); bench run --jobs 1 and --jobs 2 gave the same $jobs records"
+runs=2
+[ -n "$b" ] && runs=3
+echo "check-determinism: $solves solves identical over $runs runs (${b:+two builds, }timings aside); bench run --jobs 1 and --jobs 2 gave the same $jobs records"

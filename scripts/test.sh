@@ -28,7 +28,7 @@ run_fuzz() { ./scripts/fuzz.sh "${FUZZ_SECONDS:-10}"; }
 case "$which" in
   all)
     run_preset release
-    echo "== kill and resume (20 SIGKILLs of a sweep's runner)"
+    echo "== kill and resume (up to 20 SIGKILLs of a sweep's runner, then resumed to the end)"
     ./scripts/kill-resume.sh build/release/bin/exsched 20 1
     run_slurm
     run_fuzz
