@@ -318,9 +318,7 @@ Result MipGapSolver::do_solve(const Problem& p, const SolveOptions& opt, const M
 
   mip::MipResult out;
   mip::BnbStats bs;
-  const double remaining = clock.remaining_s();
   if (engine_ == Engine::ours) {
-    bnb.time_limit_s = remaining;
     bnb.node_limit = opt.node_limit;
     bnb.relative_gap = opt.relative_gap;
     bnb.seed = opt.seed;
