@@ -52,6 +52,20 @@ void emit(const std::string& out_path, const std::string& text) {
   }
 }
 
+// --robots M (0: the file's robots): a team of M copies of the file's robot.
+void add_robots_option(CLI::App* cmd, int& robots) {
+  cmd->add_option("--robots", robots,
+                  "a team of M identical robots made from the file's only robot (Team OPTW; 0: the robots of "
+                  "the file)")
+      ->capture_default_str()->check(CLI::Range(0, static_cast<int>(kMaxRobots)).description("0 to 64"));
+}
+
+Problem load_problem(const std::string& path, const std::string& fmt, int robots) {
+  Problem p = read_problem(path, format_from_string(fmt));
+  if (robots > 0) p = with_robots(std::move(p), static_cast<std::size_t>(robots), path);
+  return p;
+}
+
 const char* type_name(OptionSpec::Type t) {
   switch (t) {
     case OptionSpec::Type::boolean: return "bool";
@@ -99,10 +113,12 @@ void add_backends(CLI::App& app) {
 void add_info(CLI::App& app) {
   auto* cmd = app.add_subcommand("info", "read an instance, validate it and print a summary");
   static std::string path, fmt = "auto";
+  static int robots = 0;
   cmd->add_option("INSTANCE", path, "instance file")->required();
   cmd->add_option("--format", fmt, "auto|json|optw|tsptw")->capture_default_str();
+  add_robots_option(cmd, robots);
   cmd->callback([] {
-    const Problem p = read_problem(path, format_from_string(fmt));
+    const Problem p = load_problem(path, fmt, robots);
     std::size_t req = 0, traversals = 0;
     std::set<int> groups;
     for (const auto& v : p.visits) {
@@ -110,12 +126,15 @@ void add_info(CLI::App& app) {
       traversals += v.from != v.to ? 1 : 0;
       if (v.mutex >= 0) groups.insert(v.mutex);
     }
-    const Robot& r = p.robots.front();
     std::cout << "name: " << p.name << "\nsites: " << p.sites.size() << "\nvisits: " << p.visits.size()
               << " (" << req << " required, " << p.visits.size() - req << " optional, " << traversals
-              << " traversals)\nmutex groups: " << groups.size() << "\nrobot: " << p.sites[idx(r.start)].name
-              << " -> " << p.sites[idx(r.end)].name << " over [" << r.t_begin << ", " << r.t_end
-              << "]\nobjectives:";
+              << " traversals)\nmutex groups: " << groups.size() << '\n';
+    if (p.robots.size() > 1) std::cout << "robots: " << p.robots.size() << '\n';
+    for (const Robot& r : p.robots)
+      std::cout << "robot" << (p.robots.size() > 1 ? " " + r.name : std::string()) << ": "
+                << p.sites[idx(r.start)].name << " -> " << p.sites[idx(r.end)].name << " over [" << r.t_begin
+                << ", " << r.t_end << "]\n";
+    std::cout << "objectives:";
     for (const auto& o : p.objectives)
       std::cout << ' ' << o.name << '(' << (sense_of(o.kind) == Sense::maximize ? "max " : "min ")
                 << to_string(o.kind) << ')';
@@ -129,7 +148,7 @@ void add_solve(CLI::App& app) {
   static double time_limit = 60.0, gap = 1e-9;
   static std::uint64_t seed = 1;
   static long long nodes = -1;
-  static int warmup = 0;
+  static int warmup = 0, robots = 0;
   static std::vector<std::string> opts;
   cmd->add_option("INSTANCE", path, "instance file (json, optw or tsptw)")->required();
   cmd->add_option("--backend,-b", backend, "backend name (see `exsched backends`)")->capture_default_str();
@@ -141,6 +160,7 @@ void add_solve(CLI::App& app) {
   cmd->add_option("--gap", gap, "exact backends: relative gap at which to stop")
       ->capture_default_str()->check(cli_checks::non_negative());
   cmd->add_option("--format", fmt, "auto|json|optw|tsptw")->capture_default_str();
+  add_robots_option(cmd, robots);
   cmd->add_option("--opt", opts, "backend option KEY=VALUE (repeatable; see `exsched backends --options`)");
   cmd->add_option("--log-level", level, "quiet|warning|info|debug")->capture_default_str();
   cmd->add_option("--warmup", warmup,
@@ -152,7 +172,7 @@ void add_solve(CLI::App& app) {
                   "also write the MIP our exact backends solve (the gap orienteering model, or the request "
                   "model when the instance has requests) as free MPS to this file, for outside solvers");
   cmd->callback([] {
-    const Problem p = read_problem(path, format_from_string(fmt));
+    const Problem p = load_problem(path, fmt, robots);
     auto solver = make_solver(backend);
     SolveOptions so;
     so.time_limit_s = time_limit;
@@ -195,11 +215,13 @@ void add_solve(CLI::App& app) {
 void add_check(CLI::App& app) {
   auto* cmd = app.add_subcommand("check", "verify a solution against an instance with the independent checker");
   static std::string path, sol, fmt = "auto";
+  static int robots = 0;
   cmd->add_option("INSTANCE", path, "instance file")->required();
   cmd->add_option("SOLUTION", sol, "solution JSON (as written by `exsched solve`) or a bare schedule")->required();
   cmd->add_option("--format", fmt, "instance format: auto|json|optw|tsptw")->capture_default_str();
+  add_robots_option(cmd, robots);
   cmd->callback([] {
-    const Problem p = read_problem(path, format_from_string(fmt));
+    const Problem p = load_problem(path, fmt, robots);
     const nlohmann::json j = read_json_file(sol);
     const bool wrapped = j.is_object() && j.contains("schedule");
     if (wrapped && j["schedule"].is_null())

@@ -138,10 +138,15 @@ void validate(const Problem& p, const std::string& where) {
         fail("travel[" + std::to_string(i) + "][" + std::to_string(j) + "]", "must be >= 0");
     }
   auto site_ok = [&](SiteId s) { return static_cast<int>(s) >= 0 && idx(s) < n; };
-  if (p.robots.size() != 1) fail("robots", "exactly one robot is supported, got " + std::to_string(p.robots.size()));
+  if (p.robots.empty()) fail("robots", "at least one robot is needed, got 0");
+  if (p.robots.size() > kMaxRobots)
+    fail("robots", std::to_string(p.robots.size()) + " robots; at most " + std::to_string(kMaxRobots) + " are supported");
+  std::set<std::string> robot_names;
   for (std::size_t r = 0; r < p.robots.size(); ++r) {
     const Robot& rb = p.robots[r];
     const std::string f = "robots[" + std::to_string(r) + "]";
+    if (rb.name.empty()) fail(f + ".name", "empty");
+    if (!robot_names.insert(rb.name).second) fail(f + ".name", "duplicate name '" + rb.name + "'");
     if (!site_ok(rb.start)) fail(f + ".start", "site index out of range");
     if (!site_ok(rb.end)) fail(f + ".end", "site index out of range");
     if (!std::isfinite(rb.t_begin) || !std::isfinite(rb.t_end)) fail(f + ".interval", "must be finite");
@@ -165,13 +170,16 @@ void validate(const Problem& p, const std::string& where) {
       fail(f + ".window", "close " + num(v.window_close) + " < open " + num(v.window_open));
     if (v.mutex < -1) fail(f + ".mutex", "must be -1 (none) or a group number >= 0");
     if (v.required) {
-      // A required visit must fit the interval of operation at all.
-      const Robot& rb = p.robots[0];
-      const Time earliest = std::max(v.window_open, rb.t_begin + m(rb.start, v.from));
-      if (earliest > v.window_close + 1e-9 ||
-          earliest + v.duration + m(v.to, rb.end) > rb.t_end + 1e-9)
-        fail(f + ".window", "impossible: required visit '" + v.name +
-                                "' cannot be done inside the interval of operation");
+      // A required visit must fit some robot's interval of operation at all.
+      bool fits = false;
+      for (const Robot& rb : p.robots) {
+        const Time earliest = std::max(v.window_open, rb.t_begin + m(rb.start, v.from));
+        fits = fits || (earliest <= v.window_close + 1e-9 &&
+                        earliest + v.duration + m(v.to, rb.end) <= rb.t_end + 1e-9);
+      }
+      if (!fits)
+        fail(f + ".window", "impossible: required visit '" + v.name + "' cannot be done inside " +
+                                (p.robots.size() == 1 ? "the" : "any robot's") + " interval of operation");
     }
   }
   if (p.objectives.empty()) fail("objectives", "empty");
@@ -179,6 +187,23 @@ void validate(const Problem& p, const std::string& where) {
   for (std::size_t i = 0; i < p.objectives.size(); ++i)
     if (!kinds.insert(p.objectives[i].kind).second)
       fail("objectives[" + std::to_string(i) + "]", "duplicate objective");
+}
+
+Problem with_robots(Problem p, std::size_t m, const std::string& where) {
+  if (m == 0 || m > kMaxRobots)
+    throw InputError(where + ": --robots " + std::to_string(m) + ": must be 1 to " + std::to_string(kMaxRobots));
+  if (p.robots.size() != 1)
+    throw InputError(where + ": --robots " + std::to_string(m) + ": the problem already has " +
+                     std::to_string(p.robots.size()) + " robots (--robots copies a single robot)");
+  if (m == 1) return p;
+  const Robot one = p.robots[0];
+  p.robots.clear();
+  for (std::size_t r = 0; r < m; ++r) {
+    Robot rb = one;
+    rb.name = one.name + std::to_string(r + 1);
+    p.robots.push_back(rb);
+  }
+  return p;
 }
 
 }  // namespace exsched

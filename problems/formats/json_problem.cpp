@@ -164,9 +164,11 @@ std::shared_ptr<const Travel> read_travel(const JsonValue& v, const std::vector<
   }
 }
 
-Robot read_robot(const JsonValue& v, const SiteNames& names) {
+// An unnamed robot is "robot" alone, "robot<i+1>" in a team.
+Robot read_robot(const JsonValue& v, const SiteNames& names, std::size_t i, std::size_t count) {
   const JsonObject o(v, {"name", "start", "end", "interval"});
   Robot r;
+  if (count > 1) r.name += std::to_string(i + 1);
   if (o.has("name")) r.name = o.member("name").string();
   r.start = names.find(o.required("start"));
   r.end = names.find(o.required("end"));
@@ -293,7 +295,7 @@ Problem problem_from_json(const nlohmann::json& j, const std::string& source) {
   p.travel = read_travel(top.required("travel"), p.sites, names);
   const JsonValue robots = top.required("robots");
   for (std::size_t i = 0; i < robots.array().size(); ++i)
-    p.robots.push_back(read_robot(robots.element(i), names));
+    p.robots.push_back(read_robot(robots.element(i), names, i, robots.array().size()));
   if (top.has("visits")) {
     const JsonValue visits = top.member("visits");
     std::vector<MutexRef> mutexes(visits.array().size());

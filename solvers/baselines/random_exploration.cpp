@@ -69,6 +69,7 @@ class RandomExploration final : public Backend<RandomOptions> {
   }
 
   std::string name() const override { return "random"; }
+  Support supports(const Problem& p) const override { return one_robot_only(p, "random"); }
 
  protected:
   const OptionTable<RandomOptions>& table() const override { return table_; }

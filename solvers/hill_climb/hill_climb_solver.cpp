@@ -20,6 +20,7 @@ class HillClimbSolver final : public Backend<HillClimbBackendOptions> {
   std::string name() const override { return "hill-climb"; }
 
   Support supports(const Problem& p) const override {
+    if (Support s = one_robot_only(p, "hill-climb"); !s.ok) return s;
     if (p.has_required())
       return {false,
               "hill-climb is a gap backend: the problem has required visits (run it through the pipeline)"};

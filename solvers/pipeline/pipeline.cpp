@@ -106,6 +106,7 @@ class Pipeline final : public Solver {
 
   Support supports(const Problem& p) const override {
     if (gap_ && !p.has_required()) return gap_->supports(p);
+    if (p.has_required()) return one_robot_only(p, "the request pipeline");
     return {};
   }
 

@@ -205,7 +205,7 @@ TEST(JsonProblem, ValidationErrorsNameTheSource) {
   EXPECT_EQ(error_of(j), "p.json: visits[0].window: close 10 < open 12");
   j = minimal();
   j["robots"] = json::array();
-  EXPECT_EQ(error_of(j), "p.json: robots: exactly one robot is supported, got 0");
+  EXPECT_EQ(error_of(j), "p.json: robots: at least one robot is needed, got 0");
 }
 
 TEST(JsonProblem, WriterRejectsAmbiguousSiteNames) {

@@ -111,7 +111,7 @@ struct Problem {
   std::string name;
   std::vector<Site> sites;
   std::shared_ptr<const Travel> travel;  // never null in a valid problem
-  std::vector<Robot> robots;             // exactly one for now; kept a list for fleets
+  std::vector<Robot> robots;             // a team: 1 to kMaxRobots, names unique
   std::vector<Visit> visits;
   std::vector<Objective> objectives;     // lexicographic, highest priority first
 
@@ -121,6 +121,16 @@ struct Problem {
   /// The paper's three objectives, in order.
   static std::vector<Objective> paper_objectives();
 };
+
+/// Largest team a problem may hold.
+inline constexpr std::size_t kMaxRobots = 64;
+
+/// A team of `m` identical robots made from `p`'s only robot (the Team OPTW:
+/// every robot leaves the depot at its window's open and returns by its
+/// close). Robot r is named "<name><r+1>"; m = 1 returns `p` unchanged.
+/// Throws InputError prefixed by `where` when m is not in 1..kMaxRobots or
+/// `p` does not have exactly one robot.
+Problem with_robots(Problem p, std::size_t m, const std::string& where = "problem");
 
 /// Every consistency rule of the model; throws InputError whose message names
 /// the field (e.g. "visits[3].window: close 10 < open 12"). `where` prefixes it.
