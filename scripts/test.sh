@@ -13,27 +13,37 @@
 # Tests that need ../shared/instances (or $EXSCHED_DATA) print "skipped: ..." when it is absent.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-./scripts/setup.sh
 which="${1:-all}"
 jobs="${EXSCHED_JOBS:-$(nproc)}"
+# Every stage's wall time, printed at the end (the CI budget is read from it).
+timings=""
+stage_start=$SECONDS
+stage() {  # stage NAME: ends the running stage, starts NAME
+  [ -n "${stage_name:-}" ] && timings+="$(printf '%6d s  %s' $((SECONDS - stage_start)) "$stage_name")"$'\n'
+  stage_name="$1" stage_start=$SECONDS
+  [ -n "$1" ] && echo "== $1"
+  return 0
+}
 run_preset() {
   local preset="$1"
-  echo "== build ($preset)"
+  stage "build ($preset)"
   ./scripts/build.sh "$preset"
-  echo "== test ($preset)"
+  stage "test ($preset)"
   ctest --preset "$preset" -j "$jobs" --timeout 900
 }
-run_slurm() { echo "== slurm"; ./scripts/test-slurm.sh; }
-run_fuzz() { ./scripts/fuzz.sh "${FUZZ_SECONDS:-10}"; }
+run_slurm() { stage "slurm"; ./scripts/test-slurm.sh; }
+run_fuzz() { stage "fuzz (build and ${FUZZ_SECONDS:-10} s per target)"; ./scripts/fuzz.sh "${FUZZ_SECONDS:-10}"; }
+stage "setup (installs what is missing)"
+./scripts/setup.sh
 case "$which" in
   all)
     run_preset release
-    echo "== kill and resume (up to 20 SIGKILLs of a sweep's runner, then resumed to the end)"
+    stage "kill and resume (up to 20 SIGKILLs of a sweep's runner, then resumed to the end)"
     ./scripts/kill-resume.sh build/release/bin/exsched 20 1
     run_slurm
     run_fuzz
     run_preset debug
-    echo "== determinism (Release and Debug builds, same seeds)"
+    stage "determinism (Release and Debug builds, same seeds)"
     ./scripts/check-determinism.sh build/release/bin/exsched build/debug/bin/exsched
     ;;
   release|debug) run_preset "$which" ;;
@@ -41,4 +51,6 @@ case "$which" in
   fuzz) run_fuzz ;;
   *) echo "test.sh: unknown argument '$which' (expected release, debug, slurm, fuzz or nothing)" >&2; exit 2 ;;
 esac
+stage ""
+printf '== stage times (total %d s)\n%s' "$SECONDS" "$timings"
 echo "== all tests passed ($which)"

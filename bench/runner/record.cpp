@@ -138,6 +138,12 @@ ojson make_record(const Job& job, const ChildOutcome& out, const Problem* proble
     status = sol.json["status"].get<std::string>();
     if (sol.json.contains("message") && sol.json["message"].is_string()) message = sol.json["message"];
     if (out.exit_code != 0 && !err_line.empty()) message += (message.empty() ? "" : "; ") + err_line;
+    // A backend whose allocation failed under the runner's memory limit
+    // (RLIMIT_AS) caught it and said so: the limit's verdict, not a failure.
+    if (status == "error" && job.limits.memory_mb > 0 && mentions_out_of_memory(message)) {
+      status = "memory_limit";
+      message = "allocation failed under the memory limit of " + ojson(job.limits.memory_mb).dump() + " MB: " + message;
+    }
   } else {
     status = oom_text ? "memory_limit" : "error";
     message = "exit code " + std::to_string(out.exit_code) + ": " +

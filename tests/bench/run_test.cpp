@@ -133,6 +133,29 @@ TEST(BenchRun, CrashesHangsAndMemoryExhaustionAreRecordedAndTheSweepFinishes) {
   EXPECT_FALSE(ok["machine"]["hostname"].get<std::string>().empty());
 }
 
+// A real backend, not a fake child: glpk's model of a 1,000-visit gap needs
+// about 170 MB, far above the 80 MB given. Under RLIMIT_AS (Release) the
+// allocation fails and the backend says "out of memory"; under ASan (no
+// RLIMIT_AS) the watchdog kills it on its resident size. Both are recorded as
+// memory_limit, and the next job of the sweep runs as usual.
+TEST(BenchRun, ARealBackendAboveTheMemoryLimitIsRecordedAsMemoryLimit) {
+  Scratch tmp;
+  write_text(tmp / "s.json", R"({"format": "exsched-suite", "version": 1, "name": "memory",
+    "instances": [{"generator": "optw-random", "params": {"visits": 1000}, "seeds": [1]}],
+    "backends": [{"name": "glpk", "memory_mb": 80}, {"name": "ils", "memory_mb": 1024}],
+    "time_limit_s": 4, "grace_s": 2})");
+  const auto results = tmp / "r.jsonl";
+  const Ran r = cli({"bench", "run", (tmp / "s.json").string(), "-o", results.string(), "--jobs", "1"}, tmp.path());
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::map<std::string, nlohmann::json> by;
+  for (const auto& rec : read_records(results)) by[rec["label"].get<std::string>()] = rec;
+  ASSERT_EQ(by.size(), 2u) << r.err;
+  EXPECT_EQ(by["glpk"]["status"], "memory_limit") << by["glpk"];
+  EXPECT_TRUE(by["glpk"]["check"].is_null()) << by["glpk"];
+  EXPECT_EQ(by["ils"]["status"], "feasible") << by["ils"];
+  EXPECT_TRUE(by["ils"]["check"]["valid"].get<bool>()) << by["ils"];
+}
+
 TEST(BenchRun, MissingDataSkipsThoseSourcesAndRunsTheRest) {
   Scratch tmp;
   fs::create_directories(tmp / "data");
