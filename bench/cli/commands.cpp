@@ -275,6 +275,13 @@ void add_generate(CLI::App& app) {
   optw->add_option("--max-reward", rp.max_reward, "rewards drawn in 1..max")->capture_default_str()->check(CLI::Range(1, 1000000));
   optw->add_option("-o,--output", out, "output file (default: stdout)");
   optw->callback([] { emit(out, problem_to_json(generate_optw_random(rp)).dump(1) + "\n"); });
+  static TsptwRandomParams tp;
+  auto* tsptw = cmd->add_subcommand("tsptw-random", "a seeded TSPTW instance built as Dumas et al. (1995) built theirs");
+  tsptw->add_option("--seed", tp.seed, "seed")->capture_default_str();
+  tsptw->add_option("--visits", tp.visits, "number of customers")->capture_default_str()->check(CLI::Range(1, 100000));
+  tsptw->add_option("--width", tp.width, "largest window width w")->capture_default_str()->check(cli_checks::non_negative());
+  tsptw->add_option("-o,--output", out, "output file (default: stdout)");
+  tsptw->callback([] { emit(out, problem_to_json(generate_tsptw_random(tp)).dump(1) + "\n"); });
 }
 
 }  // namespace exsched::cli

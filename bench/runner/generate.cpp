@@ -48,6 +48,9 @@ const std::vector<Family>& families() {
         {"budget", Kind::real, 0, 1e300, {}, true},
         {"service", Kind::real, 0, 1e300, {}},
         {"max_reward", Kind::integer, 1, 1e6, {}}}},
+      {"tsptw-random",
+       {{"visits", Kind::integer, 1, 1e5, {}},
+        {"width", Kind::real, 0, 1e300, {}}}},
   };
   return list;
 }
@@ -151,6 +154,13 @@ Problem generate(const std::string& generator, const GridPoint& gp, std::uint64_
     p.service = num(gp, "service", p.service);
     p.max_reward = static_cast<int>(num(gp, "max_reward", p.max_reward));
     return generate_optw_random(p);
+  }
+  if (generator == "tsptw-random") {
+    TsptwRandomParams p;
+    p.seed = seed;
+    p.visits = static_cast<int>(num(gp, "visits", p.visits));
+    p.width = num(gp, "width", p.width);
+    return generate_tsptw_random(p);
   }
   throw InputError("unknown generator '" + generator + "'");
 }

@@ -19,6 +19,7 @@
 #include "exsched/solvers/primal_start.hpp"
 #include "exsched/solvers/solver.hpp"
 #include "labeling.hpp"
+#include "tsptw.hpp"
 
 namespace exsched {
 
@@ -50,10 +51,14 @@ class DpSolver final : public Backend<DpOptions> {
   std::string name() const override { return "dp"; }
 
   Support supports(const Problem& p) const override {
+    if (p.has_required()) {  // the TSPTW: every visit required, travel minimised (tsptw.cpp)
+      if (const std::string why = dp::tsptw_unsupported(p); !why.empty())
+        return {false, "dp: a problem with required visits must be a TSPTW: " + why +
+                           " (the pipeline splits a problem with requests into gaps)"};
+      return {};
+    }
     if (p.robots.size() != 1)
       return {false, "dp: one robot only (the problem has " + std::to_string(p.robots.size()) + ")"};
-    if (p.has_required())
-      return {false, "dp: a gap backend takes optional visits only (the pipeline splits a problem with requests into gaps)"};
     for (const Objective& o : p.objectives)
       if (o.kind == ObjectiveKind::travel_time) return {false, "dp: objective '" + o.name + "' minimises travel time"};
     if (reward_objective(p) < 0) return {false, "dp: no reward objective (optional_reward or total_reward) to maximise"};
@@ -95,6 +100,7 @@ class DpSolver final : public Backend<DpOptions> {
 };
 
 Result DpSolver::do_solve(const Problem& p, const SolveOptions& opt, const DpOptions& o, const Deadline& clock) {
+  if (p.has_required()) return dp::solve_tsptw_problem(p, opt, static_cast<double>(o.label_limit), collaborators_, clock);
   Result res;
   const int obj = reward_objective(p);
 

@@ -106,11 +106,16 @@ class Pipeline final : public Solver {
 
   Support supports(const Problem& p) const override {
     if (gap_ && !p.has_required()) return gap_->supports(p);
+    if (takes_whole(p)) return {};
     if (p.has_required()) return one_robot_only(p, "the request pipeline");
     return {};
   }
 
  private:
+  // A gap backend that supports a problem with required visits as it is
+  // (dp on a TSPTW) gets it whole, without restriction or gaps.
+  bool takes_whole(const Problem& p) const { return gap_ && p.has_required() && gap_->supports(p).ok; }
+
   Result solve_checked(const Problem& p, const SolveOptions& opt, const Deadline& deadline) override {
     // The options are the pipeline's own, then the gap backend's (validated together).
     Params own;
@@ -123,7 +128,7 @@ class Pipeline final : public Solver {
       (mine ? own : gap_opt.params)[k] = v;
     }
     const PipelineOptions po = own_.values(own);
-    if (!p.has_required()) return solve_single_gap(p, gap_opt, po, deadline);
+    if (!p.has_required() || takes_whole(p)) return solve_single_gap(p, gap_opt, po, deadline);
     return solve_with_requests(p, opt, po, gap_opt, deadline);
   }
 

@@ -57,4 +57,14 @@ struct OptwRandomParams {
 };
 Problem generate_optw_random(const OptwRandomParams& params);
 
+/// TSPTW instances built as Dumas et al. (1995) built theirs (the n20w20 ...
+/// n200w100 sets): every visit required, travel minimised, windows of width
+/// 0..`width` around a random tour's arrival times (so the tour fits).
+struct TsptwRandomParams {
+  std::uint64_t seed = 1;
+  int visits = 20;
+  double width = 20.0;
+};
+Problem generate_tsptw_random(const TsptwRandomParams& params);
+
 }  // namespace exsched
