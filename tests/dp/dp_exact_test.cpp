@@ -8,6 +8,7 @@
 #include <string>
 
 #include "dp_support.hpp"
+#include "test_support.hpp"
 
 namespace exsched::dp {
 namespace {
@@ -50,6 +51,7 @@ TEST(Dp, EqualsBruteForceAndTheMipBackendsOnRandomGaps) {
     expect_bounds_at_least(r, oracle);
     EXPECT_NEAR(*r.bound, oracle, 1e-6);
     iterations_above_one += r.stats.at("dssr_iterations") > 1;
+    if (k % exsched::testing::kSanitizerSample != 0) continue;  // every gap in Release
     for (const char* b : kExact) {
       const Result m = mip::testing::run(b, p);
       ASSERT_EQ(m.status, Status::optimal) << b << ": " << m.message;

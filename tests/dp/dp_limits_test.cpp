@@ -41,8 +41,8 @@ TEST(DpLimits, MediumInstanceIsProvenAndAgreesWithMip) {
   const Result r = run_dp(p);
   ASSERT_EQ(r.status, Status::optimal) << r.message;
   expect_valid(p, r);
-  const Result m = mip::testing::run("mip", p);
-  ASSERT_EQ(m.status, Status::optimal);
+  const Result m = mip::testing::run("mip", p, 300.0);  // a safety net: about 15 s under the sanitizers
+  ASSERT_EQ(m.status, Status::optimal) << m.message;
   EXPECT_NEAR(r.objective.at(0), m.objective.at(0), 1e-6);
   EXPECT_GT(r.stats.at("labels_created"), 0.0);
   EXPECT_GE(r.stats.at("dssr_iterations"), 1.0);

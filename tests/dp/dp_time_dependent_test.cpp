@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "dp_support.hpp"
+#include "test_support.hpp"
 
 namespace exsched::dp {
 namespace {
@@ -140,11 +141,11 @@ TEST(DpTimeDependent, EqualsTheOracleAndTheMipBackends) {
     EXPECT_GE(value, earliest - 1e-6);
     waited += value > earliest + 1e-6;
     // (The MIP backends refuse cycles of zero-time steps: no route decodes.)
-    if (r.stats.at("zero_cycle_visits") > 0) continue;
+    if (r.stats.at("zero_cycle_visits") > 0 || k % exsched::testing::kSanitizerSample != 0) continue;
     expect_same_as_the_mip_backends(p, value);
     ++with_mip;
   }
-  EXPECT_GE(with_mip, 70);
+  EXPECT_GE(with_mip, exsched::testing::kSanitizerBuild ? 10 : 70);  // a sample under the sanitizers
   EXPECT_GE(waited, 15) << "waiting for a later start must pay on some gaps";
   EXPECT_GE(mutex, 30);
 }

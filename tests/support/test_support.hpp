@@ -7,6 +7,19 @@
 
 namespace exsched::testing {
 
+/// True in the sanitizer build (ASan + UBSan, several times slower). A test
+/// that repeats an agreement check between backends over many random cases
+/// runs every case there too, but compares with the slower backends on a
+/// sample (kSanitizerSample: one case in that many), so that the suite stays
+/// within its CI budget; the Release build compares on every case.
+#if defined(__SANITIZE_ADDRESS__)
+inline constexpr bool kSanitizerBuild = true;
+inline constexpr int kSanitizerSample = 4;
+#else
+inline constexpr bool kSanitizerBuild = false;
+inline constexpr int kSanitizerSample = 1;
+#endif
+
 /// The shared instances folder: $EXSCHED_DATA, else <checkout>/../shared/instances
 /// when it exists; nullopt otherwise (tests then GTEST_SKIP saying so).
 inline std::optional<std::filesystem::path> data_dir() {
