@@ -4,6 +4,7 @@
 add_library(exsched_runner
   hash.cpp
   generate.cpp
+  transform.cpp
   suite.cpp
   jobs.cpp
   child.cpp

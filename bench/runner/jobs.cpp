@@ -13,6 +13,7 @@
 #include "exsched/problem/formats.hpp"
 #include "exsched/runner/generate.hpp"
 #include "exsched/runner/hash.hpp"
+#include "exsched/runner/transform.hpp"
 #include "exsched/solvers/registry.hpp"
 
 namespace exsched::runner {
@@ -36,7 +37,30 @@ struct Slot {
   GridPoint point;       // generator sources
   std::uint64_t seed = 0;
   std::size_t gap = 0;   // per-gap generator sources: the gap's index in the interval
+  std::size_t robots = 1;
+  std::string known_name;  // the known-value key before the team suffix
 };
+
+/// One slot per team size of the source ("robots"), the id suffixed "/m=M"
+/// for M > 1; the slot itself when the source names none.
+void push_per_team(const InstanceSource& src, Slot s, std::vector<Slot>& slots) {
+  if (src.robots.empty()) {
+    slots.push_back(std::move(s));
+    return;
+  }
+  for (const std::size_t m : src.robots) {
+    Slot t = s;
+    t.robots = m;
+    if (m > 1) t.id += "/m=" + std::to_string(m);
+    slots.push_back(std::move(t));
+  }
+}
+
+std::string factor_text(double f) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", f);
+  return buf;
+}
 
 /// The gaps of one (grid point, seed) of a per-gap source, made once.
 class GapCache {
@@ -91,8 +115,14 @@ void plan_files(const InstanceSource& src, const ExpandContext& ctx, std::vector
     s.src = &src;
     s.file = fs::absolute(f).lexically_normal().string();
     s.id = file_id(fs::path(s.file), ctx.data_dir);
+    s.known_name = fs::path(s.file).stem().string();
+    if (src.widen_windows > 0) {
+      const std::string w = "/widen=" + factor_text(src.widen_windows);
+      s.id += w;
+      s.known_name += w;
+    }
     s.family = src.family.empty() ? fs::path(s.file).parent_path().filename().string() : src.family;
-    slots.push_back(std::move(s));
+    push_per_team(src, std::move(s), slots);
   }
 }
 
@@ -109,14 +139,16 @@ void plan_generator(const InstanceSource& src, GapCache& gaps, std::vector<Slot>
       s.seed = seed;
       s.family = src.family;
       s.id = src.family + "/" + grid_point_id(gp, seed);
+      s.known_name = s.id;
       if (!src.per_gap) {
-        slots.push_back(s);
+        push_per_team(src, s, slots);
         continue;
       }
       for (const auto& g : gaps.get(src, gp, seed)) {
         Slot t = s;
         t.gap = g.gap;
         t.id = s.id + "/gap=" + std::to_string(g.gap);
+        t.known_name = t.id;
         slots.push_back(std::move(t));
       }
     }
@@ -131,37 +163,56 @@ void plan_generator(const InstanceSource& src, GapCache& gaps, std::vector<Slot>
   }
 }
 
+// Writes `text` into the cache as <hash>.json (once) and points `inst` at it.
+void cache_json(Instance& inst, const std::string& text, const ExpandContext& ctx) {
+  inst.hash = content_hash(text);
+  inst.format = "json";
+  inst.path = (fs::path(ctx.cache_dir) / (inst.hash + ".json")).string();
+  if (!fs::exists(inst.path)) {
+    fs::create_directories(ctx.cache_dir);
+    write_file_atomically(inst.path, text);
+  }
+}
+
 std::shared_ptr<const Instance> materialize(const Slot& s, const ExpandContext& ctx,
                                             const std::map<std::string, KnownValue>& known, GapCache& gaps) {
   auto inst = std::make_shared<Instance>();
   inst->id = s.id;
   inst->family = s.family;
-  if (!s.src->is_generator()) {
+  inst->robots = s.robots;
+  if (auto it = known.find(known_key(s.known_name, s.robots)); it != known.end()) inst->known = it->second;
+  if (!s.src->is_generator() && s.src->widen_windows > 0) {
+    const Problem p = read_problem(s.file, format_from_string(s.src->format));
+    cache_json(*inst, problem_to_json(widen_windows(p, s.src->widen_windows, s.file)).dump(1) + "\n", ctx);
+  } else if (!s.src->is_generator()) {
     inst->path = s.file;
     inst->format = s.src->format;
     inst->hash = content_hash(read_file_bytes(s.file));
-    if (auto it = known.find(fs::path(s.file).stem().string()); it != known.end()) inst->known = it->second;
-    return inst;
-  }
-  if (auto it = known.find(s.id); it != known.end()) inst->known = it->second;
-  std::string text;
-  if (s.src->per_gap) {
+  } else if (s.src->per_gap) {
+    std::string text;
     for (const auto& g : gaps.get(*s.src, s.point, s.seed))
       if (g.gap == s.gap) text = problem_to_json(g.problem).dump(1) + "\n";
+    cache_json(*inst, text, ctx);
   } else {
-    text = problem_to_json(generate(s.src->generator, s.point, s.seed)).dump(1) + "\n";
+    cache_json(*inst, problem_to_json(generate(s.src->generator, s.point, s.seed)).dump(1) + "\n", ctx);
   }
-  inst->hash = content_hash(text);
-  inst->format = "json";
-  inst->path = (fs::path(ctx.cache_dir) / (inst->hash + ".json")).string();
-  if (!fs::exists(inst->path)) {
-    fs::create_directories(ctx.cache_dir);
-    write_file_atomically(inst->path, text);
-  }
+  // A team is another instance: resume and dedup must not take m = 2's
+  // record for m = 3's. One robot keeps the file's hash (and its old job ids).
+  if (s.robots > 1) inst->hash = content_hash(inst->hash + "\nrobots=" + std::to_string(s.robots));
   return inst;
 }
 
 }  // namespace
+
+Problem load_instance(const Instance& inst) {
+  Problem p = read_problem(inst.path, format_from_string(inst.format));
+  if (inst.robots > 1) p = with_robots(std::move(p), inst.robots, inst.path);
+  return p;
+}
+
+std::string known_key(const std::string& name, std::size_t robots) {
+  return robots > 1 ? name + "/m=" + std::to_string(robots) : name;
+}
 
 Shard parse_shard(const std::string& text) {
   const auto slash = text.find('/');
@@ -233,9 +284,9 @@ std::map<std::string, KnownValue> read_known(const std::string& path) {
     const auto it = std::find(head.begin(), head.end(), n);
     return it == head.end() ? -1 : static_cast<long>(it - head.begin());
   };
-  const long ci = col("instance"), cv = col("value"), cp = col("proven");
+  const long ci = col("instance"), cv = col("value"), cp = col("proven"), cr = col("robots");
   if (ci < 0 || cv < 0) fail(1, "header needs columns 'instance' and 'value' (got '" + line + "')");
-  const std::size_t need = static_cast<std::size_t>(std::max({ci, cv, cp})) + 1;
+  const std::size_t need = static_cast<std::size_t>(std::max({ci, cv, cp, cr})) + 1;
   std::map<std::string, KnownValue> out;
   std::map<std::string, int> first_line;
   std::vector<std::string> f;
@@ -259,9 +310,18 @@ std::map<std::string, KnownValue> read_known(const std::string& path) {
       if (pr != "yes" && pr != "no") fail(lineno, "proven: expected yes or no, got '" + pr + "'");
       kv.proven = pr == "yes";
     }
-    if (const auto [it, fresh] = first_line.emplace(name, lineno); !fresh)
-      fail(lineno, "instance '" + name + "' listed twice (first on line " + std::to_string(it->second) + ")");
-    out[name] = kv;
+    std::size_t robots = 1;
+    if (cr >= 0) {
+      const std::string m = at(cr);
+      const auto rr = std::from_chars(m.data(), m.data() + m.size(), robots);
+      if (m.empty() || rr.ec != std::errc() || rr.ptr != m.data() + m.size() || robots < 1 || robots > kMaxRobots)
+        fail(lineno, "robots: expected a team size in 1.." + std::to_string(kMaxRobots) + ", got '" + m + "'");
+    }
+    const std::string key = known_key(name, robots);
+    if (const auto [it, fresh] = first_line.emplace(key, lineno); !fresh)
+      fail(lineno, "instance '" + name + "'" + (cr >= 0 ? " with robots " + std::to_string(robots) : std::string()) +
+                       " listed twice (first on line " + std::to_string(it->second) + ")");
+    out[key] = kv;
   }
   return out;
 }

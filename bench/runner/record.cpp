@@ -156,6 +156,8 @@ ojson make_record(const Job& job, const ChildOutcome& out, const Problem* proble
   r["family"] = inst.family;
   r["visits"] = problem ? ojson(problem->visits.size()) : ojson(nullptr);
   r["sites"] = problem ? ojson(problem->sites.size()) : ojson(nullptr);
+  // Team size, only for teams (one-robot records keep their old fields).
+  if (const std::size_t m = problem ? problem->robots.size() : inst.robots; m > 1) r["robots"] = m;
   r["backend"] = b.name;
   r["label"] = b.label;
   r["options"] = ojson::object();

@@ -11,6 +11,7 @@
 
 #include "exsched/problem/formats.hpp"
 #include "exsched/runner/jsonl.hpp"
+#include "views_data.hpp"
 
 namespace exsched::runner {
 
@@ -217,7 +218,7 @@ std::vector<FamilyTable> summarize(const std::vector<ojson>& records, double shi
   std::map<std::string, std::size_t> fam_first;
   std::map<std::string, std::map<std::string, std::size_t>> label_first;
   for (const auto& r : records) {
-    const std::string f = r.value("family", "?"), l = r.value("label", r.value("backend", "?"));
+    const std::string f = views_detail::family_of(r), l = r.value("label", r.value("backend", "?"));
     if (!fam_at.count(f)) {
       fam_at[f] = tables.size();
       tables.push_back({f, {}, {}, {}});

@@ -40,13 +40,14 @@ std::string num(double v) {
 class ProblemCache {
  public:
   std::shared_ptr<const Problem> get(const Instance& inst) {
+    const std::string key = inst.path + '\n' + std::to_string(inst.robots);
     for (auto it = items_.begin(); it != items_.end(); ++it)
-      if (it->first == inst.path) {
+      if (it->first == key) {
         items_.splice(items_.begin(), items_, it);
         return items_.front().second;
       }
-    auto p = std::make_shared<const Problem>(read_problem(inst.path, format_from_string(inst.format)));
-    items_.emplace_front(inst.path, p);
+    auto p = std::make_shared<const Problem>(load_instance(inst));
+    items_.emplace_front(key, p);
     if (items_.size() > 8) items_.pop_back();
     return p;
   }
@@ -67,6 +68,7 @@ std::vector<std::string> child_argv(const Job& j, const std::string& solution) {
   a.insert(a.end(), {"solve", j.instance->path, "--backend", b.name, "--time-limit", num(j.limits.time_limit_s),
                      "--seed", std::to_string(j.seed), "--format", j.instance->format, "--log-level", "warning",
                      "-o", solution});
+  if (j.instance->robots > 1) a.insert(a.end(), {"--robots", std::to_string(j.instance->robots)});
   if (j.limits.node_limit >= 0) a.insert(a.end(), {"--node-limit", std::to_string(j.limits.node_limit)});
   if (b.warmup > 0) a.insert(a.end(), {"--warmup", std::to_string(b.warmup)});
   for (const auto& [k, v] : b.options) a.insert(a.end(), {"--opt", k + "=" + v});

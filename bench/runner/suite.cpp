@@ -5,6 +5,7 @@
 #include <set>
 
 #include "exsched/problem/formats.hpp"
+#include "exsched/problem/problem.hpp"
 #include "exsched/runner/generate.hpp"
 #include "exsched/solvers/registry.hpp"
 
@@ -112,6 +113,23 @@ Limits parse_limits(const Ctx& c, const json& j, const std::string& where, Limit
   return base;
 }
 
+// "robots": 2 or [1, 2, 3, 4]: team sizes in 1..kMaxRobots, each once.
+std::vector<std::size_t> get_robots(const Ctx& c, const json& j, const std::string& where) {
+  const json list = j.is_array() ? j : json::array({j});
+  if (list.empty()) c.fail(where, "empty list");
+  std::vector<std::size_t> out;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string at = j.is_array() ? where + "[" + std::to_string(i) + "]" : where;
+    const json& x = list[i];
+    if (!x.is_number_integer() || x.get<std::int64_t>() < 1 || x.get<std::int64_t>() > static_cast<std::int64_t>(kMaxRobots))
+      c.fail(at, "expected a team size, an integer in 1.." + std::to_string(kMaxRobots) + ", got " + x.dump());
+    const auto m = x.get<std::size_t>();
+    if (std::find(out.begin(), out.end(), m) != out.end()) c.fail(at, std::to_string(m) + " listed twice");
+    out.push_back(m);
+  }
+  return out;
+}
+
 InstanceSource parse_source(const Ctx& c, const json& j, const std::string& where) {
   if (!j.is_object()) c.fail(where, "expected an object, got " + j.dump());
   InstanceSource s;
@@ -120,8 +138,11 @@ InstanceSource parse_source(const Ctx& c, const json& j, const std::string& wher
   const bool files = j.contains("files"), gen = j.contains("generator");
   if (files == gen) c.fail(where, "give exactly one of \"files\" or \"generator\"");
   if (files) {
-    reject_unknown(c, j, where, {"family", "files", "format"});
+    reject_unknown(c, j, where, {"family", "files", "format", "robots", "widen_windows"});
     s.patterns = get_string_list(c, j["files"], where + ".files");
+    if (j.contains("robots")) s.robots = get_robots(c, j["robots"], where + ".robots");
+    if (j.contains("widen_windows"))
+      s.widen_windows = get_number(c, j["widen_windows"], where + ".widen_windows", 1, false);
     if (j.contains("format")) {
       s.format = get_string(c, j["format"], where + ".format");
       try {
@@ -132,8 +153,9 @@ InstanceSource parse_source(const Ctx& c, const json& j, const std::string& wher
     }
     return s;
   }
-  reject_unknown(c, j, where, {"family", "generator", "params", "seeds"});
+  reject_unknown(c, j, where, {"family", "generator", "params", "seeds", "robots"});
   s.generator = get_string(c, j["generator"], where + ".generator");
+  if (j.contains("robots")) s.robots = get_robots(c, j["robots"], where + ".robots");
   const auto& names = generator_names();
   if (std::find(names.begin(), names.end(), s.generator) == names.end()) {
     std::string ns;
@@ -142,6 +164,8 @@ InstanceSource parse_source(const Ctx& c, const json& j, const std::string& wher
   }
   if (s.family.empty()) s.family = s.generator;
   s.per_gap = one_instance_per_gap(s.generator);
+  if (s.per_gap && !s.robots.empty())
+    c.fail(where + ".robots", "generator '" + s.generator + "' makes one instance per gap of one robot; no teams");
   if (!j.contains("seeds")) c.fail(where, "missing field \"seeds\" (instance seeds of the generator)");
   s.seeds = get_seeds(c, j["seeds"], where + ".seeds");
   if (j.contains("params")) {

@@ -152,7 +152,7 @@ std::vector<Table> make_view(const std::vector<ojson>& records, const ViewOption
   std::vector<Table> out;
   if (o.view == "limits") return {limits_table(records)};
   for (const auto& F : group(records)) {
-    if (!o.family.empty() && F.name != o.family) continue;
+    if (!o.family.empty() && F.name != o.family && base_family(F.name) != o.family) continue;
     if (!o.baseline.empty() && std::find(F.labels.begin(), F.labels.end(), o.baseline) == F.labels.end()) {
       std::string ls;
       for (const auto& l : F.labels) ls += (ls.empty() ? "" : ", ") + l;

@@ -41,6 +41,21 @@ inline const ojson& field(const ojson& r, const char* name) {
   return it == r.end() ? null_value : *it;
 }
 
+/// The group a record is reported in: its family, with " m=M" for a team of
+/// M > 1 robots (one-robot records keep their family: their reports do not change).
+inline std::string family_of(const ojson& r) {
+  const std::string f = r.value("family", "?");
+  const ojson& m = field(r, "robots");
+  if (m.is_number_unsigned() && m.get<std::size_t>() > 1) return f + " m=" + std::to_string(m.get<std::size_t>());
+  return f;
+}
+
+/// The family name a record carries (family_of() without the team suffix).
+inline std::string base_family(const std::string& group) {
+  const auto at = group.rfind(" m=");
+  return at == std::string::npos ? group : group.substr(0, at);
+}
+
 inline std::optional<double> number(const ojson& j) {
   if (j.is_number()) return j.get<double>();
   return std::nullopt;
@@ -101,7 +116,7 @@ inline std::vector<Family> group(const std::vector<ojson>& records) {
   std::map<std::string, std::map<std::string, std::size_t>> first_label, first_inst;
   std::map<std::string, std::size_t> first_fam;
   for (const auto& r : records) {
-    const std::string f = r.value("family", "?"), l = r.value("label", r.value("backend", "?")),
+    const std::string f = family_of(r), l = r.value("label", r.value("backend", "?")),
                       i = r.value("instance", "?");
     if (!at.count(f)) {
       at[f] = fams.size();
@@ -145,7 +160,7 @@ inline std::vector<Family> group(const std::vector<ojson>& records) {
 // The instance id without the family's prefix ("optw/solomon/c101" in family
 // "optw" -> "solomon/c101").
 inline std::string short_name(const Family& F, const std::string& id) {
-  const std::string pre = F.name + "/";
+  const std::string pre = base_family(F.name) + "/";
   return id.rfind(pre, 0) == 0 && id.size() > pre.size() ? id.substr(pre.size()) : id;
 }
 

@@ -28,13 +28,23 @@ struct KnownValue {
 
 struct Instance {
   std::string id;       // "optw/solomon/c101" (files: path below the data folder, no
-                        // extension) or "optw-random/visits=20,seed=1" (generated)
+                        // extension) or "optw-random/visits=20,seed=1" (generated);
+                        // "/widen=F" after a file's widened windows, "/m=M" for a team of M > 1
   std::string family;
   std::string path;     // the file the child reads (generated: the cache file)
   std::string format;   // auto|json|optw|tsptw
-  std::string hash;     // content hash of the file's bytes
+  std::string hash;     // content hash of the file's bytes (and of "robots=M" for a team)
+  std::size_t robots = 1;  // > 1: the child gets `--robots M` (a team of M copies of the file's robot)
   std::optional<KnownValue> known;
 };
+
+/// The instance as the child sees it: the file read in its format, made a
+/// team of `robots` copies when robots > 1. Throws InputError.
+Problem load_instance(const Instance& inst);
+
+/// The key of a known value: the instance name ("c101", a generated id) with
+/// "/m=M" appended for a team of M > 1 robots.
+std::string known_key(const std::string& name, std::size_t robots);
 
 struct Job {
   std::size_t index = 0;                   // position in the suite's full job list
@@ -75,12 +85,14 @@ std::string job_id(const Instance& inst, const BackendEntry& b, std::uint64_t se
 std::vector<Job> expand(const Suite& suite, const ExpandContext& ctx);
 
 /// Reads a known-value CSV: a header with at least `instance` and `value`
-/// (optional `proven`: yes/no; other columns ignored), then one line per
-/// instance. Fields may be double-quoted ("a,b"; "" is a quote). Key: the
+/// (optional `proven`: yes/no; optional `robots`: the team size, 1 when the
+/// column is absent; other columns ignored), then one line per instance (per
+/// instance and team size). Fields may be double-quoted ("a,b"; "" is a quote). Key: the
 /// instance file's stem ("c101") or a generated instance's id
-/// ("office-gaps/seed=1/gap=0"). Every bad line is an InputError
+/// ("office-gaps/seed=1/gap=0"), as known_key() makes it. Every bad line is an InputError
 /// "PATH:LINE: ..." naming it: missing columns, a value that is not a
-/// number, proven other than yes/no, an instance listed twice.
+/// number, proven other than yes/no, robots not in 1..64, an instance (with
+/// its team size) listed twice.
 std::map<std::string, KnownValue> read_known(const std::string& path);
 
 }  // namespace exsched::runner

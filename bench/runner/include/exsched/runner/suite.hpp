@@ -37,6 +37,13 @@ struct InstanceSource {
   std::vector<std::uint64_t> seeds;   // generator sources: instance seeds
   /// "office-gaps": the gaps of each office interval are the instances.
   bool per_gap = false;
+  /// "robots": team sizes; each file or generated instance gives one
+  /// instance per m (a team of m copies of its robot, `--robots m`). Empty:
+  /// the instance as it is. Values in 1..kMaxRobots, distinct, in suite order.
+  std::vector<std::size_t> robots;
+  /// "widen_windows" (file sources): every visit window widened by this
+  /// factor (>= 1) around its centre, clipped to the robots' interval; 0: off.
+  double widen_windows = 0.0;
   bool is_generator() const { return !generator.empty(); }
 };
 
