@@ -268,3 +268,47 @@ TEST(BenchTeam, CliRobotsOptionOnInfoSolveAndCheck) {
 
 }  // namespace
 }  // namespace exsched::bench_test
+
+namespace exsched::bench_test {
+namespace {
+
+// Every committed suite parses; the default suite holds the team and
+// wide-window families, the team suite m = 2, 3, 4 on every OPTW file.
+TEST(BenchTeam, CommittedSuitesParseAndListTheTeamJobs) {
+  const fs::path dir = exsched::testing::source_path("suites");
+  std::size_t n = 0;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    if (e.path().extension() != ".json") continue;
+    EXPECT_NO_THROW(runner::read_suite(e.path().string())) << e.path();
+    ++n;
+  }
+  EXPECT_GT(n, 3u);
+  const runner::Suite team = runner::read_suite((dir / "team.json").string());
+  for (const auto& src : team.instances) EXPECT_EQ(src.robots, (std::vector<std::size_t>{2, 3, 4}));
+  EXPECT_DOUBLE_EQ(team.instances[0].widen_windows, 0.0);
+  EXSCHED_REQUIRE_DATA(data);
+  Scratch tmp;
+  auto ctx = context(tmp);
+  ctx.data_dir = data.string();
+  std::set<std::string> m2;
+  const auto jobs = runner::expand(team, ctx);
+  for (const auto& j : jobs) {
+    EXPECT_GT(j.instance->robots, 1u);
+    if (j.instance->robots == 2) m2.insert(j.instance->id);
+  }
+  EXPECT_EQ(m2.size(), 39u) << "every OPTW file with two robots";
+  EXPECT_EQ(jobs.size(), 39u * 3 * team.backends.size());
+  std::size_t known = 0;
+  for (const auto& j : jobs) known += j.instance->known ? 1 : 0;
+  EXPECT_EQ(known, 10u * 3 * team.backends.size()) << "known-team.csv: pr01-pr10";
+  const runner::Suite def = runner::read_suite((dir / "default.json").string());
+  std::set<std::string> fresh;
+  for (const auto& j : runner::expand(def, ctx))
+    if (j.instance->family == "optw-team" || j.instance->family == "optw-wide") fresh.insert(j.instance->id);
+  EXPECT_EQ(fresh, (std::set<std::string>{"optw/cordeau/pr01/m=2", "optw/cordeau/pr01/m=3", "optw/cordeau/pr02/m=2",
+                                          "optw/cordeau/pr02/m=3", "optw/cordeau/pr01/widen=2",
+                                          "optw-wide/visits=50,window_width=400,seed=1"}));
+}
+
+}  // namespace
+}  // namespace exsched::bench_test

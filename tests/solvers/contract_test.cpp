@@ -127,6 +127,46 @@ TEST_P(Contract, ValidCheckedDeterministicAndBounded) {
   EXPECT_GE(solved, 4) << name << " must solve most of the contract's instances";
 }
 
+// Teams (the Team OPTW: m copies of the file's robot): a backend either
+// says `unsupported` with a one-line reason, exactly when supports() does, or
+// returns m routes the checker accepts (no visit or mutex group on two
+// robots), its objective the checker's, the same schedule for the same seed.
+TEST_P(Contract, TeamsAreValidOrUnsupported) {
+  const std::string name = GetParam();
+  auto solver = make_solver(name);
+  OptwRandomParams orp;
+  orp.visits = 25;
+  orp.seed = 5;
+  const std::vector<Instance> files = {
+      {"optw-file", read_problem(exsched::testing::source_path("tests/data/good/tiny-solomon.txt").string())},
+      {"optw-random", generate_optw_random(orp)}};
+  for (const Instance& in : files)
+    for (std::size_t m = 2; m <= 4; ++m) {
+      SCOPED_TRACE(name + " on " + in.name + " with " + std::to_string(m) + " robots");
+      const Problem p = with_robots(in.problem, m, in.name);
+      SolveOptions o;
+      o.seed = 7;
+      o.node_limit = 40;
+      o.time_limit_s = 60.0;
+      const Result a = solver->solve(p, o);
+      const Support s = solver->supports(p);
+      if (!s.ok) {
+        EXPECT_EQ(a.status, Status::unsupported) << a.message;
+        EXPECT_FALSE(a.message.empty());
+        EXPECT_EQ(a.message.find('\n'), std::string::npos);
+        continue;
+      }
+      ASSERT_TRUE(has_schedule(a)) << to_string(a.status) << ": " << a.message;
+      ASSERT_EQ(a.schedule.routes.size(), m);
+      const CheckReport rep = check(p, a.schedule);
+      ASSERT_TRUE(rep.valid()) << rep.violations.front().message;
+      ASSERT_EQ(a.objective.size(), p.objectives.size());
+      for (std::size_t i = 0; i < a.objective.size(); ++i) EXPECT_NEAR(a.objective[i], rep.objective[i], 1e-6) << i;
+      const Result b = solver->solve(p, o);
+      EXPECT_EQ(b.schedule, a.schedule) << "same seed, same node limit: the same schedule";
+    }
+}
+
 TEST_P(Contract, UnsupportedProblemsSayWhy) {
   // A gap backend cannot minimise travel; whole backends say what they can.
   Problem p = read_problem(exsched::testing::source_path("tests/data/good/tiny-solomon.txt").string());
