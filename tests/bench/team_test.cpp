@@ -79,6 +79,18 @@ TEST(BenchTeam, BadRobotsAndWidenWindowsGiveOneLineNamingTheField) {
   }
 }
 
+TEST(BenchTeam, WidenWindowsOnAnUnreadableFileStopsTheRunWithOneLine) {
+  Scratch tmp;
+  write_text(tmp / "bad.txt", "garbage\n");
+  write_text(tmp / "w.json", R"({"format": "exsched-suite", "version": 1, "backends": ["ils"], "time_limit_s": 1,
+    "instances": [{"files": ")" + (tmp / "bad.txt").string() + R"(", "format": "optw", "widen_windows": 2}]})");
+  const Ran r = cli({"bench", "run", (tmp / "w.json").string(), "-o", (tmp / "r.jsonl").string()}, tmp.path());
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_EQ(count_lines(r.err), 1u) << r.err;
+  EXPECT_NE(r.err.find("bad.txt: line 1"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(tmp / "r.jsonl"));
+}
+
 TEST(BenchTeam, KnownCsvWithARobotsColumn) {
   Scratch tmp;
   write_text(tmp / "k.csv", "instance,set,nodes,robots,value,proven,source\npr01,c,48,1,308,no,t\npr01,c,48,2,502,no,t\n"
