@@ -32,7 +32,7 @@ std::string suite_text(const fs::path& problem, const std::string& extra_source,
   return R"({"format": "exsched-suite", "version": 1, "name": "team",
     "instances": [{"family": "sq", "files": ")" + problem.string() + "\", \"format\": \"json\"" + extra_source + "}]," +
          (known.empty() ? std::string() : "\"known\": \"" + known + "\",") +
-         R"("backends": ["ils"], "time_limit_s": 0.3})";
+         R"("backends": ["ils"], "time_limit_s": 0.3, "grace_s": 60})";
 }
 
 runner::ExpandContext context(const Scratch& tmp, std::vector<std::string>* notes = nullptr) {
