@@ -396,7 +396,7 @@ Result MipGapSolver::do_solve(const Problem& p, const SolveOptions& opt, const M
     const auto sched = model.decode(out.x);
     if (!sched) {
       res.status = Status::error;
-      res.message = "the solver's solution does not decode to one route (a subtour of zero-time visits?)";
+      res.message = "the solver's solution does not decode to one route per robot (a subtour of zero-time visits?)";
     } else {
       res.schedule = *sched;
       const double reward = model.reward_of(out.x);

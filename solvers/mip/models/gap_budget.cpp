@@ -16,7 +16,9 @@ bool GapModel::budget_is_exact(bool windows) const {
   // s_ab + s_bc >= s_ac (start a, visits b, end c): then no visit waits, and
   // every prefix (suffix) of the route is at least the direct separation
   // from the start (to the end), which is what e_i and l_i ask.
-  if (windows || !triangle_) return false;
+  // A team's budget row is the sum of m intervals: not one robot's, so the
+  // budget formulation is exact for one robot only.
+  if (robots_ != 1 || windows || !triangle_) return false;
   for (const Node& nd : nodes_)
     if (!p_->visit(nd.visit).reward.is_constant()) return false;
   return true;

@@ -33,7 +33,7 @@ std::vector<double> earliest_after(const GapModel& g, int from) {
 
 class CliqueSeparator final : public CutSeparator {
  public:
-  explicit CliqueSeparator(const GapModel& g) : g_(g) {
+  explicit CliqueSeparator(const GapModel& g) : g_(g), robots_(g.num_robots()) {
     const auto& nodes = g.nodes();
     const int k = static_cast<int>(nodes.size());
     conflict_.assign(static_cast<std::size_t>(k), std::vector<char>(static_cast<std::size_t>(k), 0));
@@ -55,8 +55,9 @@ class CliqueSeparator final : public CutSeparator {
         const int gi = g.problem().visit(nodes[static_cast<std::size_t>(i)].visit).mutex;
         const int gj = g.problem().visit(nodes[static_cast<std::size_t>(j)].visit).mutex;
         const bool same_group = gi >= 0 && gi == gj;
-        if (same_group || !(follows(i, j) || follows(j, i)))
-          conflict_[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] = conflict_[static_cast<std::size_t>(j)][static_cast<std::size_t>(i)] = 1;
+        // 1: no route holds both (a robot each may); 2: no team holds both.
+        const char c = same_group ? 2 : !(follows(i, j) || follows(j, i)) ? 1 : 0;
+        conflict_[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] = conflict_[static_cast<std::size_t>(j)][static_cast<std::size_t>(i)] = c;
       }
   }
   std::string name() const override { return "clique"; }
@@ -73,29 +74,38 @@ class CliqueSeparator final : public CutSeparator {
       if (y(seed) <= 1e-6) break;
       std::vector<int> clique{seed};
       double sum = y(seed);
+      bool mutex_only = true;  // every pair shares a mutex group: at most one visit at all
       // Greedy by LP value, then extended to a maximal clique (stronger, same violation).
       for (int v : order) {
         if (v == seed) continue;
-        bool all = true;
-        for (int c : clique) all = all && conflict_[static_cast<std::size_t>(v)][static_cast<std::size_t>(c)];
+        bool all = true, mutex = true;
+        for (int c : clique) {
+          const char kind = conflict_[static_cast<std::size_t>(v)][static_cast<std::size_t>(c)];
+          all = all && kind != 0;
+          mutex = mutex && kind == 2;
+        }
         if (all) {
           clique.push_back(v);
           sum += y(v);
+          mutex_only = mutex_only && mutex;
         }
       }
-      if (sum <= 1.0 + 1e-6 || clique.size() < 2) continue;
+      // Each route holds at most one visit of the clique: m for a team.
+      const double rhs = mutex_only ? 1.0 : static_cast<double>(robots_);
+      if (sum <= rhs + 1e-6 || clique.size() < 2) continue;
       std::sort(clique.begin(), clique.end());
       if (!seen.insert(clique).second) continue;
       Cut c;
       for (int v : clique) c.entries.push_back({nodes[static_cast<std::size_t>(v)].y_col, 1.0});
-      c.ub = 1.0;
+      c.ub = rhs;
       out.push_back(std::move(c));
     }
   }
 
  private:
   const GapModel& g_;
-  std::vector<std::vector<char>> conflict_;
+  int robots_;
+  std::vector<std::vector<char>> conflict_;  // 0: compatible, 1: not on one route, 2: one mutex group
 };
 
 }  // namespace

@@ -37,7 +37,12 @@ std::string GapModel::name(const char* prefix, int a, int b) const {
 }
 
 std::string GapModel::unsupported_reason(const Problem& p) {
-  if (p.robots.size() != 1) return "the gap MIP models exactly one robot";
+  if (p.robots.empty()) return "the gap MIP needs a robot";
+  for (const Robot& other : p.robots)
+    if (other.start != p.robots[0].start || other.end != p.robots[0].end || other.t_begin != p.robots[0].t_begin ||
+        other.t_end != p.robots[0].t_end)
+      return "the gap MIP models a team of identical robots only (one flow of m units): robot '" + other.name +
+             "' differs from '" + p.robots[0].name + "' in its start, end or interval";
   if (p.has_required())
     return "the gap MIP takes optional visits only (the pipeline splits a problem with requests into gaps)";
   const Robot& r = p.robots[0];
@@ -66,7 +71,9 @@ GapModel::GapModel(const Problem& caller, GapFormulation f, bool names, double w
   tick(0);
   split_windows(caller, window_split);
   const Problem& p = *p_;
-  const Robot& r = p.robots[0];
+  const Robot& r = p.robots[0];  // every robot's (identical: unsupported_reason)
+  robots_ = static_cast<int>(p.robots.size());
+  const double m = robots_;
   mip_.name = p.name.empty() ? "gap" : p.name;
   mip_.objective_scale = -1.0;  // maximise reward = minimise its negation
   node_of_visit_.assign(p.visits.size(), -1);
@@ -99,7 +106,10 @@ GapModel::GapModel(const Problem& caller, GapFormulation f, bool names, double w
   out_arcs_.assign(static_cast<std::size_t>(k), {});
   in_arcs_.assign(static_cast<std::size_t>(k), {});
   auto add_arc = [&](int a, int b) {
-    const int col = mip_.add_col(0.0, 0.0, 1.0, true, name("x", a, b), kArcPriority);
+    // The direct arc carries the robots that stay home (0..m); every other
+    // arc is used at most once (a visit is made at most once).
+    const double ub = a == kStart && b == kEnd ? m : 1.0;
+    const int col = mip_.add_col(0.0, 0.0, ub, true, name("x", a, b), kArcPriority);
     const int id = static_cast<int>(arcs_.size());
     arcs_.push_back({a, b, col});
     if (a >= 0) out_arcs_[static_cast<std::size_t>(a)].push_back(id);
@@ -141,14 +151,14 @@ GapModel::GapModel(const Problem& caller, GapFormulation f, bool names, double w
 
   for (int i = 0; i < k; ++i, tick(1)) add_reward_segments(i);
 
-  // Leave the start once, reach the end once.
+  // Leave the start once, reach the end once (m times for a team).
   std::vector<Entry> row;
   // (The direct arc start -> end is in both lists.)
   for (int a : start_arcs_) row.push_back({arcs_[static_cast<std::size_t>(a)].col, 1.0});
-  mip_.lp.add_row(1.0, 1.0, row, "leave_start");
+  mip_.lp.add_row(m, m, row, "leave_start");
   row.clear();
   for (int a : end_arcs_) row.push_back({arcs_[static_cast<std::size_t>(a)].col, 1.0});
-  mip_.lp.add_row(1.0, 1.0, row, "reach_end");
+  mip_.lp.add_row(m, m, row, "reach_end");
   // Flow through each visit equals its visit variable.
   for (int i = 0; i < k; ++i) {
     tick(in_arcs_[static_cast<std::size_t>(i)].size() + out_arcs_[static_cast<std::size_t>(i)].size());
@@ -165,12 +175,13 @@ GapModel::GapModel(const Problem& caller, GapFormulation f, bool names, double w
   // The time budget, the classic orienteering knapsack: the separations
   // along the route (durations and travel) fit the interval. Implied by the
   // time variables at integral points, but much stronger in the relaxation.
+  // A team shares m intervals (weaker: one robot may use more than its own).
   row.clear();
   for (const Arc& a : arcs_) {
     const double s = separation(a.from, a.to);
     if (s > 0.0) row.push_back({a.col, s});
   }
-  if (!row.empty()) mip_.lp.add_row(-kInf, r.t_end - r.t_begin, row, "budget");
+  if (!row.empty()) mip_.lp.add_row(-kInf, m * (r.t_end - r.t_begin), row, "budget");
   // At most one visit per mutex group.
   std::vector<std::pair<int, int>> groups;  // (group, node)
   for (int i = 0; i < k; ++i) {

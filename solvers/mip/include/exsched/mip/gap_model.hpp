@@ -27,6 +27,13 @@
 //   sum_k z_ik = y_i,   t_k z_ik <= u_ik <= t_{k+1} z_ik,
 //   t_i = sum_k u_ik when y_i = 1,   reward_i = sum_k (alpha_k z_ik + beta_k u_ik),
 // and such a visit starts at its t_i (it may wait for a better reward).
+//
+// A team of m identical robots (same start, end and interval, as with_robots
+// makes them) is one flow of m units: sum_j x_sj = m = sum_i x_ie, the direct
+// arc s -> e an integer in [0, m] (robots that stay home), each visit at most
+// once, the budget row m (t_end - t_begin). Every time row holds as it is (a
+// visit has one in-arc and one out-arc, whichever robot makes it). Robots that
+// differ are not modelled (unsupported_reason says so).
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -95,6 +102,8 @@ class GapModel {
   /// True when even the empty route (start -> end) does not fit the interval.
   bool infeasible() const { return infeasible_; }
   int num_visits_kept() const { return static_cast<int>(nodes_.size()); }
+  /// The robots of the team (identical; the flow's units).
+  int num_robots() const { return robots_; }
   int num_arcs() const { return static_cast<int>(arcs_.size()); }
   /// Arcs removed by the time-window and mutex elimination.
   int arcs_eliminated() const { return arcs_eliminated_; }
@@ -108,8 +117,10 @@ class GapModel {
   /// Visits that were split into copies (window_split; also those the
   /// model then leaves out as unreachable or without reward).
   int visits_split() const { return visits_split_; }
-  /// The route of a MIP solution, each visit at its earliest start along it.
-  /// nullopt when the arcs do not form one path covering every chosen visit
+  /// The routes of a MIP solution (one per robot: the paths of the flow from
+  /// the start, in the order of their first visit's arc, then the robots that
+  /// stay home), each visit at its earliest start along its route. nullopt
+  /// when the arcs do not form num_robots() paths covering every chosen visit
   /// (which only a solution violating the model can do).
   std::optional<Schedule> decode(const std::vector<double>& x) const;
   /// Sum of rewards of the route in x (the objective in the problem's sense).
@@ -119,14 +130,17 @@ class GapModel {
   /// x(delta-(S)) >= y_k for k in S, separated by max-flow from the start.
   std::unique_ptr<CutSeparator> make_subtour_separator() const;
   /// Clique cuts sum_{i in C} y_i <= 1 on the conflict graph: mutex groups
-  /// joined with pairs of visits that no route can both contain.
+  /// joined with pairs of visits that no route can both contain. With m
+  /// robots each route holds at most one visit of such a clique, so the cut
+  /// is sum_{i in C} y_i <= m (<= 1 when every pair shares a mutex group).
   std::unique_ptr<CutSeparator> make_clique_separator() const;
   /// Infeasible two-arc path cuts x_jk + sum_{i in I} x_ij <= y_j (and the
   /// mirror for an in-arc): I are the i for which i -> j -> k misses k's window.
   /// With max_arcs >= 3 also minimal infeasible paths P of 3..max_arcs arcs:
   /// x(P) <= y(inner visits of P).
   std::unique_ptr<CutSeparator> make_path_separator(int max_arcs = 2) const;
-  /// Greedy route along the largest LP arc values, repaired for time windows.
+  /// Greedy routes (one per robot, in turn) along the largest LP arc values,
+  /// repaired for time windows; then cheapest insertion into any route.
   std::unique_ptr<PrimalHeuristic> make_rounding_heuristic() const;
 
   /// One linear piece of a time-dependent reward on [t0, t1] (inside the
@@ -216,6 +230,7 @@ class GapModel {
     }
   }
   MipModel mip_;
+  int robots_ = 1;
   bool infeasible_ = false;
   bool triangle_ = false;
   int arcs_eliminated_ = 0;
