@@ -18,6 +18,7 @@ mip_add_test(mip_backends_test
   ${CMAKE_CURRENT_SOURCE_DIR}/gap_brute_force_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/gap_cuts_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/gap_search_test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/gap_team_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/gap_window_split_test.cpp)
 mip_add_test(mip_models_test
   ${CMAKE_CURRENT_SOURCE_DIR}/request_model_test.cpp
