@@ -76,6 +76,7 @@ TEST(GapTeam, OptimumEqualsBruteForce) {
   }
   EXPECT_GE(team_gains, 16);
   EXPECT_GE(shortcuts, 10);
+  std::printf("the team beats one robot on %d of 24 gaps; %d shortcut traversals\n", team_gains, shortcuts);
 }
 
 // Rewards that fall with the start time (piecewise linear): earliest starts

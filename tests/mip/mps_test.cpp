@@ -105,8 +105,10 @@ TEST(Mps, UnwritablePathOrUnsupportedProblemIsAnInputError) {
   const Problem p = testing::random_gap(1, {});
   EXPECT_THROW(write_model_mps(p, "/nonexistent-dir/x.mps"), InputError);
   EXPECT_THROW(write_model_mps(p, "/tmp/never-written.mps", "big-M"), InputError);  // names are lower case
-  Problem two = p;
+  Problem two = p;  // robots that differ: the gap MIP models identical ones only
   two.robots.push_back(two.robots[0]);
+  two.robots.back().name = "other";
+  two.robots.back().t_end -= 1.0;
   EXPECT_THROW(write_model_mps(two, "/tmp/never-written.mps"), InputError);
 }
 
