@@ -53,8 +53,8 @@ void expect_optimum(const std::string& backend, const Problem& p, double oracle,
   }
 }
 
-// The optimum of all three backends (mip on both start-time models) is the
-// team brute force's, for m = 2 and 3, and above the one-robot optimum on
+// The optimum of all three backends (mip on both start-time models, and
+// with split windows) is the team brute force's, for m = 2 and 3, and above the one-robot optimum on
 // most gaps (the team is really used).
 TEST(GapTeam, OptimumEqualsBruteForce) {
   int team_gains = 0, shortcuts = 0;
@@ -73,6 +73,8 @@ TEST(GapTeam, OptimumEqualsBruteForce) {
     expect_optimum("mip", p, oracle, {{"primal-start", "none"}, {"formulation", "time-flow"}});
     expect_optimum("cbc", p, oracle);
     expect_optimum("glpk", p, oracle);
+    // Windows split into copies (encode spreads every route over them).
+    expect_optimum("mip", p, oracle, {{"window-split", "0.3"}});
   }
   EXPECT_GE(team_gains, 16);
   EXPECT_GE(shortcuts, 10);
