@@ -8,6 +8,7 @@ add_library(exsched_orienteering
   ${CMAKE_CURRENT_SOURCE_DIR}/timing.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/gap_backend.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/local_search.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/team_moves.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/ils.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/sails.cpp)
 # Its headers are the family's own (other families reach it only through the

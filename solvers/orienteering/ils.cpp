@@ -38,6 +38,7 @@
 
 #include "exsched/orienteering/gap_backend.hpp"
 #include "exsched/orienteering/insertion.hpp"
+#include "exsched/orienteering/local_search.hpp"
 #include "exsched/orienteering/shake.hpp"
 #include "exsched/orienteering/timing.hpp"
 #include "exsched/solvers/collaborators.hpp"
@@ -58,6 +59,7 @@ struct IlsOptions {
   bool duration_floor = true;
   bool random_ties = true;
   long long chain_length = 4;
+  long long local_search = -1;
 };
 
 class IlsSolver final : public Backend<IlsOptions> {
@@ -94,7 +96,11 @@ class IlsSolver final : public Backend<IlsOptions> {
                   "the insertion step also inserts chains of 2..chain-length traversals (each starting where the "
                   "one before it ends, at most one of a mutex group) as one unit, rated by (chain reward)^2 / "
                   "Shift, with duration-floor Shift at least the chain's duration (1: one visit at a time, the "
-                  "paper)");
+                  "paper)")
+          .number("local-search", &O::local_search, -1, 2,
+                  "after each insertion step: 0 nothing (the paper); 1 the time-saving moves of sails (2-opt, swap, "
+                  "relocate, segment swap; between tours trade and 2-opt*), each followed by insertion, to a local "
+                  "optimum; 2 also replace; -1 (auto): 2 with several robots, 0 with one");
       return t;
     }();
     return built;
@@ -115,6 +121,12 @@ class IlsSolver final : public Backend<IlsOptions> {
     ins.order = &order;
     Solution current(data);
     if (auto failed = prepare_start(current, opt, name())) return std::move(*failed);
+    LocalSearchOptions ls;
+    ls.repair = ins;
+    ls.insert = ins;
+    const long long search = o.local_search >= 0 ? o.local_search : p.robots.size() > 1 ? 2 : 0;
+    ls.replace = search >= 2;
+    MoveCounts counts;
 
     Incumbent inc(current, value(current), clock);
     std::mt19937_64 rng(opt.seed);
@@ -132,7 +144,11 @@ class IlsSolver final : public Backend<IlsOptions> {
         break;
       }
       ++iterations;
-      inserted += static_cast<double>(insert_greedy(current, clock, ins));
+      if (search > 0) {
+        local_search(current, clock, ls, counts);
+      } else {
+        inserted += static_cast<double>(insert_greedy(current, clock, ins));
+      }
       if (inc.offer(current, value(current))) {
         R = 1;
         no_improve = 0;
@@ -172,9 +188,11 @@ class IlsSolver final : public Backend<IlsOptions> {
     // solution is still feasible and was offered above.
     return make_result(name(), p, inc, status,
                        {{"iterations", static_cast<double>(iterations)},
-                        {"insertions", inserted},
+                        {"insertions", inserted + counts.insert},
                         {"removals", removed},
-                        {"restarts", static_cast<double>(restarts)}},
+                        {"restarts", static_cast<double>(restarts)},
+                        {"moves", counts.two_opt + counts.swap + counts.relocate + counts.segment_swap +
+                                      counts.trade + counts.two_opt_star + counts.replace}},
                        "");
   }
 };

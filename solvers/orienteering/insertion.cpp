@@ -145,26 +145,69 @@ std::vector<Node> bounded_order(const GapData& d) {
   return order;
 }
 
-Insertion best_insertion(const Solution& s, Node v, bool shift_at_least_duration) {
+namespace {
+
+// The best place for `v` in tour r alone (as best_insertion).
+Insertion best_in_tour(const Solution& s, std::size_t r, Node v, bool shift_at_least_duration) {
   const GapData& d = s.data();
   const bool exact = !d.constant_rewards();  // later visits' rewards move too
   Insertion best;
   best.visit = v;
-  for (std::size_t r = 0; r < s.tours(); ++r) {
-    const Tour& t = s.tour(r);
-    for (std::size_t pos = 0; pos <= t.size(); ++pos) {
-      // Departures only get later along a tour: once the robot leaves after
-      // the window closes, no later position can work either.
-      if (t.depart_before(pos) > d.close(v) + kEps) break;
-      Time start = 0.0, shift = 0.0;
-      if (!t.insertion_fits(pos, v, start, shift)) continue;
-      const double gain = exact ? t.evaluate_insert(pos, v).reward_delta : d.reward(v, start);
-      if (!(gain > kEps)) continue;
-      keep_better(best, r, pos, gain, shift,
-                  insertion_ratio(gain, shift_at_least_duration ? std::max(shift, d.duration(v)) : shift),
-                  shift_at_least_duration);
-    }
+  const Tour& t = s.tour(r);
+  for (std::size_t pos = 0; pos <= t.size(); ++pos) {
+    // Departures only get later along a tour: once the robot leaves after
+    // the window closes, no later position can work either.
+    if (t.depart_before(pos) > d.close(v) + kEps) break;
+    Time start = 0.0, shift = 0.0;
+    if (!t.insertion_fits(pos, v, start, shift)) continue;
+    const double gain = exact ? t.evaluate_insert(pos, v).reward_delta : d.reward(v, start);
+    if (!(gain > kEps)) continue;
+    keep_better(best, r, pos, gain, shift,
+                insertion_ratio(gain, shift_at_least_duration ? std::max(shift, d.duration(v)) : shift),
+                shift_at_least_duration);
   }
+  return best;
+}
+
+// The tours' bests combined in tour order by the rule of keep_better: the
+// same choice as one scan over every tour and position.
+void combine(Insertion& best, const Insertion& c, bool floor) {
+  if (c.found) keep_better(best, c.tour, c.pos, c.gain, c.shift, c.ratio, floor);
+}
+
+// Each visit's best place per tour, recomputed only for the tours that
+// changed since (Tour::version): an insertion changes one tour, so with m
+// robots a pass costs about 1/m of a full scan.
+class InsertionCache {
+ public:
+  // m = 0: no cache (one tour changes with every insertion).
+  InsertionCache(std::size_t m, std::size_t visits) : m_(m), best_(visits * m), version_(best_.size(), 0) {}
+  Insertion best(const Solution& s, Node v, bool floor) {
+    Insertion out;
+    out.visit = v;
+    for (std::size_t r = 0; r < m_; ++r) {
+      const std::size_t k = static_cast<std::size_t>(v) * m_ + r;
+      if (version_[k] != s.tour(r).version()) {
+        best_[k] = best_in_tour(s, r, v, floor);
+        version_[k] = s.tour(r).version();
+      }
+      combine(out, best_[k], floor);
+    }
+    return out;
+  }
+
+ private:
+  std::size_t m_;
+  std::vector<Insertion> best_;
+  std::vector<std::uint64_t> version_;
+};
+
+}  // namespace
+
+Insertion best_insertion(const Solution& s, Node v, bool shift_at_least_duration) {
+  Insertion best;
+  best.visit = v;
+  for (std::size_t r = 0; r < s.tours(); ++r) combine(best, best_in_tour(s, r, v, shift_at_least_duration), shift_at_least_duration);
   return best;
 }
 
@@ -187,6 +230,7 @@ std::size_t insert_greedy(Solution& s, const Deadline& deadline, const InsertOpt
     std::iota(live.begin(), live.end(), 0u);
   }
   std::size_t inserted = 0;
+  InsertionCache cache(s.tours() > 1 ? s.tours() : 0, d.size());
   // The deadline is also checked inside a pass, every kDeadlineStride
   // evaluations, so that a 1 ms limit holds to a few microseconds even when
   // one pass over every visit and chain is long; a pass cut short inserts
@@ -229,7 +273,8 @@ std::size_t insert_greedy(Solution& s, const Deadline& deadline, const InsertOpt
         continue;
       }
       if (out_of_time()) return inserted;
-      const Insertion c = best_insertion(s, v, opt.shift_at_least_duration);
+      const Insertion c = s.tours() > 1 ? cache.best(s, v, opt.shift_at_least_duration)
+                                        : best_insertion(s, v, opt.shift_at_least_duration);
       if (!opt.skip_misfits || c.found) candidates[kept++] = v;
       if (c.found) compete(c);
     }

@@ -1,8 +1,10 @@
 #include "exsched/orienteering/local_search.hpp"
 
+#include <algorithm>
 #include <vector>
 
 #include "exsched/orienteering/segment.hpp"
+#include "exsched/orienteering/team_moves.hpp"
 
 namespace exsched::orienteering {
 
@@ -125,12 +127,19 @@ bool relocate(Solution& s, std::size_t r, std::size_t max_chain) {
 bool replace(Solution& s, const Deadline& deadline) {
   const GapData& d = s.data();
   const bool exact = !d.constant_rewards();
+  // The unscheduled visits by best reward, highest first: the scan for one
+  // removal stops at the first that cannot beat the best gain found.
+  std::vector<Node> order;
+  for (Node v : d.candidates())
+    if (!s.scheduled(v)) order.push_back(v);
+  std::stable_sort(order.begin(), order.end(), [&](Node a, Node b) { return d.best_reward(a) > d.best_reward(b); });
+  Tour without(d, 0);
   for (std::size_t r = 0; r < s.tours(); ++r) {
     const Tour& t = s.tour(r);
     for (std::size_t k = 0; k < t.size(); ++k) {
       if (deadline.expired()) return false;
       const Node u = t[k];
-      Tour without = t;
+      without = t;
       without.erase(k, k + 1);
       if (!without.feasible()) continue;  // see shake.cpp: a removal can be infeasible
       const double removal = without.reward() - t.reward();
@@ -138,8 +147,10 @@ bool replace(Solution& s, const Deadline& deadline) {
       Time best_shift = 0.0;
       Node best_v = -1;
       std::size_t best_pos = 0;
-      for (Node v : d.candidates()) {
-        if (!(d.best_reward(v) + removal > best_gain) || !s.can_add(v, u)) continue;
+      // u's own mutex partner (unscheduled, so in `order`) may come in for it.
+      for (Node v : order) {
+        if (!(d.best_reward(v) + removal > best_gain)) break;
+        if (!s.can_add(v, u)) continue;
         for (std::size_t pos = 0; pos <= without.size(); ++pos) {
           if (without.depart_before(pos) > d.close(v) + kEps) break;
           Time start = 0.0, shift = 0.0;
@@ -163,12 +174,12 @@ bool replace(Solution& s, const Deadline& deadline) {
   return false;
 }
 
-void local_search(Solution& s, const Deadline& deadline, const LocalSearchOptions& opt,
-                  MoveCounts& counts) {
-  counts.insert += static_cast<double>(insert_greedy(s, deadline, opt.repair));
-  while (!deadline.expired()) {
-    bool moved = false;
+bool save_travel(Solution& s, const Deadline& deadline, const LocalSearchOptions& opt, MoveCounts& counts) {
+  bool moved = false;
+  for (bool again = true; again && !deadline.expired();) {
+    again = false;
     for (std::size_t r = 0; r < s.tours() && !deadline.expired(); ++r) {
+      if (s.settled(r)) continue;  // unchanged since it was at a local optimum
       for (;;) {
         if (two_opt(s, r)) {
           counts.two_opt += 1;
@@ -176,19 +187,49 @@ void local_search(Solution& s, const Deadline& deadline, const LocalSearchOption
           counts.swap += 1;
         } else if (relocate(s, r, opt.max_chain)) {
           counts.relocate += 1;
+        } else if (segment_swap(s, r, opt.segment_length)) {
+          counts.segment_swap += 1;
         } else {
           break;
         }
         moved = true;
         if (deadline.expired()) break;
       }
+      if (!deadline.expired()) s.settle(r);
     }
-    if (moved) {
+    if (!opt.between_tours) break;
+    // Between tours, then back to the moves within each tour if any applied.
+    for (std::size_t r1 = 0; r1 < s.tours(); ++r1) {
+      for (std::size_t r2 = r1 + 1; r2 < s.tours() && !deadline.expired(); ++r2) {
+        if (s.settled(r1, r2)) continue;
+        for (;;) {
+          if (trade(s, r1, r2, opt.segment_length)) {
+            counts.trade += 1;
+          } else if (two_opt_star(s, r1, r2)) {
+            counts.two_opt_star += 1;
+          } else {
+            break;
+          }
+          moved = again = true;
+          if (deadline.expired()) break;
+        }
+        if (!deadline.expired()) s.settle(r1, r2);
+      }
+    }
+  }
+  return moved;
+}
+
+void local_search(Solution& s, const Deadline& deadline, const LocalSearchOptions& opt,
+                  MoveCounts& counts) {
+  counts.insert += static_cast<double>(insert_greedy(s, deadline, opt.repair));
+  while (!deadline.expired()) {
+    if (save_travel(s, deadline, opt, counts)) {
       const std::size_t k = insert_greedy(s, deadline, opt.insert);
       counts.insert += static_cast<double>(k);
       if (k > 0) continue;
     }
-    if (deadline.expired() || !replace(s, deadline)) break;
+    if (!opt.replace || deadline.expired() || !replace(s, deadline)) break;
     counts.replace += 1;
     counts.insert += static_cast<double>(insert_greedy(s, deadline, opt.insert));
   }

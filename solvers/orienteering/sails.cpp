@@ -22,8 +22,8 @@
 //
 // Our own choices, not the paper's: the noisy repair, the perturbation of
 // step 1, the acceptance of ties, the restart at reheating, and the default
-// values (tuned on a few OPTW files, see docs/orienteering.md). Moves stay
-// within one tour: for several robots there is no inter-tour exchange.
+// values (tuned on a few OPTW files, see docs/orienteering.md). With several
+// robots the local search also moves visits between tours (team_moves.hpp).
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -51,6 +51,9 @@ struct SailsParams {
   long long max_chain = 3;
   double insert_noise = 0.5;
   double tabu_repair = 0.5;
+  long long segment_length = 3;
+  long long perturb_tours = 1;
+  bool between_tours = true;
 };
 
 class SailsSolver final : public Backend<SailsParams> {
@@ -77,7 +80,16 @@ class SailsSolver final : public Backend<SailsParams> {
                   "after a perturbation, each insertion ratio is scaled by a random factor in [1 - noise, 1]")
           .number("tabu-repair", &O::tabu_repair, 0, 1,
                   "probability that the visits a perturbation removed may not come back in the repair that "
-                  "follows it (the local search may re-insert them later)");
+                  "follows it (the local search may re-insert them later)")
+          .number("segment-length", &O::segment_length, 0, 10,
+                  "longest segment that moves as one between tours (trade) and that swaps places with another "
+                  "segment of its own tour (1: one visit between tours and no segment swap; 0: neither)")
+          .number("perturb-tours", &O::perturb_tours, 0, 64,
+                  "the perturbation works on this many of the tours, drawn at random (0: every tour; one robot: "
+                  "its tour either way)")
+          .flag("between-tours", &O::between_tours,
+                "with several robots, relocate, swap and exchange segments between tours (trade) and exchange "
+                "their tails (2-opt*)");
       return t;
     }();
     return built;
@@ -94,6 +106,8 @@ class SailsSolver final : public Backend<SailsParams> {
     std::mt19937_64 rng(opt.seed);
     LocalSearchOptions ls;
     ls.max_chain = static_cast<std::size_t>(prm.max_chain);
+    ls.segment_length = static_cast<std::size_t>(prm.segment_length);
+    ls.between_tours = prm.between_tours;
     MoveCounts counts;
     local_search(current, clock, ls, counts);  // deterministic start
     ls.repair.noise = prm.insert_noise;
@@ -110,6 +124,9 @@ class SailsSolver final : public Backend<SailsParams> {
     double temperature = t0;
 
     std::uniform_real_distribution<double> unit(0.0, 1.0);
+    const std::size_t perturb_tours =
+        prm.perturb_tours > 0 ? static_cast<std::size_t>(prm.perturb_tours) : data.robots();
+    std::vector<char> perturbed(data.robots(), 1);
     long long iterations = 0, no_improve = 0, accepted = 0, reheats = 0;
     double removed = 0;
     Status status = Status::feasible;
@@ -121,7 +138,23 @@ class SailsSolver final : public Backend<SailsParams> {
       }
       ++iterations;
       Solution candidate = current;
+      // The tours to perturb: all, or perturb-tours of them drawn at random.
+      std::fill(perturbed.begin(), perturbed.end(), 1);
+      if (perturb_tours < candidate.tours()) {
+        std::fill(perturbed.begin(), perturbed.end(), 0);
+        for (std::size_t k = 0; k < perturb_tours; ++k) {
+          std::size_t pick = std::uniform_int_distribution<std::size_t>(0, candidate.tours() - 1 - k)(rng);
+          for (std::size_t r = 0;; ++r) {
+            if (perturbed[r]) continue;
+            if (pick-- == 0) {
+              perturbed[r] = 1;
+              break;
+            }
+          }
+        }
+      }
       for (std::size_t r = 0; r < candidate.tours(); ++r) {
+        if (!perturbed[r]) continue;
         const std::size_t n = candidate.tour(r).size();
         if (n == 0) continue;
         const auto most = std::max<std::size_t>(
@@ -168,7 +201,10 @@ class SailsSolver final : public Backend<SailsParams> {
                         {"replace_moves", counts.replace},
                         {"two_opt_moves", counts.two_opt},
                         {"swap_moves", counts.swap},
-                        {"relocate_moves", counts.relocate}},
+                        {"relocate_moves", counts.relocate},
+                        {"segment_swap_moves", counts.segment_swap},
+                        {"trade_moves", counts.trade},
+                        {"two_opt_star_moves", counts.two_opt_star}},
                        "");
   }
 };

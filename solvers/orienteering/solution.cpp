@@ -8,6 +8,8 @@ namespace exsched::orienteering {
 Solution::Solution(const GapData& data)
     : d_(&data), where_(data.size(), -1), group_count_(data.groups(), 0) {
   for (std::size_t r = 0; r < data.robots(); ++r) tours_.emplace_back(data, r);
+  settled_.assign(tours_.size(), 0);
+  pair_settled_.assign(tours_.size() * tours_.size(), {0, 0});
 }
 
 bool Solution::can_add(Node v, Node leaving) const {
@@ -39,6 +41,22 @@ void Solution::assign(std::size_t r, std::vector<Node> seq) {
   for (Node v : t.visits()) mark(v, -1);
   for (Node v : seq) mark(v, static_cast<int>(r));
   t.assign(std::move(seq));
+}
+
+void Solution::trade(std::size_t r1, std::size_t a1, std::size_t b1, std::size_t r2, std::size_t a2,
+                     std::size_t b2) {
+  assert(r1 != r2);
+  Tour& t1 = tours_[r1];
+  Tour& t2 = tours_[r2];
+  const std::vector<Node> to1(t2.visits().begin() + static_cast<std::ptrdiff_t>(a2),
+                              t2.visits().begin() + static_cast<std::ptrdiff_t>(b2));
+  const std::vector<Node> to2(t1.visits().begin() + static_cast<std::ptrdiff_t>(a1),
+                              t1.visits().begin() + static_cast<std::ptrdiff_t>(b1));
+  for (Node v : to1) where_[static_cast<std::size_t>(v)] = static_cast<int>(r1);
+  for (Node v : to2) where_[static_cast<std::size_t>(v)] = static_cast<int>(r2);
+  t1.splice(a1, b1, to1);
+  t2.splice(a2, b2, to2);
+  assert(t1.feasible() && t2.feasible());  // the moves check both tours before they trade
 }
 
 double Solution::reward() const {

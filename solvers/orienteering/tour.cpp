@@ -7,6 +7,7 @@ namespace exsched::orienteering {
 Tour::Tour(const GapData& data, std::size_t robot) : d_(&data), robot_(robot) { retime(); }
 
 void Tour::retime() {
+  ++version_;
   const GapData& d = *d_;
   const RobotEnds& r = d.robot(robot_);
   const std::size_t n = seq_.size();

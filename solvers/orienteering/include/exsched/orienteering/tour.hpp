@@ -18,6 +18,7 @@
 // therefore O(1), as in the paper.
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -56,6 +57,9 @@ class Tour {
   Time travel() const { return travel_; }
   /// Every window and the end of the interval are met (within kEps).
   bool feasible() const { return feasible_; }
+  /// Changes with every splice or assign (copies keep it): a cheap "has this
+  /// tour changed since" for the local search's bookkeeping.
+  std::uint64_t version() const { return version_; }
 
   /// Replacing positions [a, b) by `middle` (a <= b <= size()). Costs
   /// O(|middle| + b - a), plus the later visits that move when rewards depend
@@ -108,6 +112,7 @@ class Tour {
   double reward_ = 0.0;
   Time travel_ = 0.0;
   bool feasible_ = true;
+  std::uint64_t version_ = 0;
 };
 
 // Inline: the insertion step of `ils` calls it for every chain at every position.
