@@ -60,6 +60,7 @@ struct IlsOptions {
   bool random_ties = true;
   long long chain_length = 4;
   long long local_search = -1;
+  long long segment_length = 1;
 };
 
 class IlsSolver final : public Backend<IlsOptions> {
@@ -100,7 +101,10 @@ class IlsSolver final : public Backend<IlsOptions> {
           .number("local-search", &O::local_search, -1, 2,
                   "after each insertion step: 0 nothing (the paper); 1 the time-saving moves of sails (2-opt, swap, "
                   "relocate, segment swap; between tours trade and 2-opt*), each followed by insertion, to a local "
-                  "optimum; 2 also replace; -1 (auto): 2 with several robots, 0 with one");
+                  "optimum; 2 also replace; -1 (auto): 2 with several robots, 0 with one")
+          .number("segment-length", &O::segment_length, 0, 10,
+                  "with local-search: the longest segment that trade moves between tours and segment swap moves "
+                  "within a tour (as sails' option)");
       return t;
     }();
     return built;
@@ -126,6 +130,7 @@ class IlsSolver final : public Backend<IlsOptions> {
     ls.insert = ins;
     const long long search = o.local_search >= 0 ? o.local_search : p.robots.size() > 1 ? 2 : 0;
     ls.replace = search >= 2;
+    ls.segment_length = static_cast<std::size_t>(o.segment_length);
     MoveCounts counts;
 
     Incumbent inc(current, value(current), clock);
