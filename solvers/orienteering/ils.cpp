@@ -30,7 +30,10 @@
 // in first. The insertion step also inserts chains of up to chain-length
 // traversals, each starting where the one before it ends, as one unit
 // (insertion.hpp): the good office tours are such chains of hallways, each
-// poor alone. Every random choice draws from one std::mt19937_64 seeded with
+// poor alone. With several robots (local-search, auto) each insertion step
+// is followed by the local search of sails (local_search.hpp; between tours
+// one visit at a time, segment-length 1), to a local optimum. Every random
+// choice draws from one std::mt19937_64 seeded with
 // SolveOptions::seed: same seed, same schedule (unless the time limit hits).
 #include <algorithm>
 #include <memory>
