@@ -35,7 +35,7 @@ std::vector<Problem> office_gaps() {
   std::vector<Problem> out;
   const GapFill by_hill_climb = [](const GapProblem& gp) {
     std::vector<VisitId> taken;
-    for (const auto& sv : hill_climb(gp.problem).route.visits) taken.push_back(gp.parent[idx(sv.visit)]);
+    for (const auto& sv : hill_climb(gp.problem).routes[0].visits) taken.push_back(gp.parent[idx(sv.visit)]);
     return taken;
   };
   for (const Problem& p : office_intervals())
@@ -62,7 +62,7 @@ void run_gaps(benchmark::State& state, const std::vector<Problem>& gaps) {
     HillClimbOutcome out = hill_climb(g);
     benchmark::DoNotOptimize(out);
     tasks += static_cast<double>(g.visits.size());
-    scheduled += static_cast<double>(out.route.visits.size());
+    scheduled += static_cast<double>(out.routes[0].visits.size());
     reward += out.reward;
     ++runs;
   }

@@ -51,7 +51,7 @@ const std::vector<TimedInterval>& intervals() {
       ti.problem = office::make_interval_problem(b, spec);
       std::vector<Route> tours;
       const GapFill fill = [&tours](const GapProblem& gp) {
-        tours.push_back(hill_climb(gp.problem).route);
+        tours.push_back(hill_climb(gp.problem).routes[0]);
         std::vector<VisitId> taken;
         for (const auto& sv : tours.back().visits) taken.push_back(gp.parent[idx(sv.visit)]);
         return taken;

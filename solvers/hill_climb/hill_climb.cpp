@@ -1,9 +1,10 @@
-// Algorithm 1 (Section 5.2.2): task-graph hill-climbing, extended to time windows.
+// Algorithm 1 (Section 5.2.2): task-graph hill-climbing, extended to time windows and teams.
 #include "exsched/solvers/hill_climb/hill_climb.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <deque>
 #include <limits>
 #include <sstream>
 #include <unordered_map>
@@ -38,7 +39,7 @@ constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
 // scan's own work arrays, so that a step touches only what it compares.
 class Tasks {
  public:
-  explicit Tasks(const Problem& gap);
+  Tasks(const Problem& gap, std::size_t robot);
   Tasks(const Tasks&) = delete;  // the views point into this object's own storage
   Tasks& operator=(const Tasks&) = delete;
   std::size_t n = 0;
@@ -64,8 +65,8 @@ class Tasks {
 
 enum : std::uint32_t { kFree = 0, kOnPath = 1, kMutex = 2 };
 
-Tasks::Tasks(const Problem& gap) {
-  const Robot& rb = gap.robots[0];
+Tasks::Tasks(const Problem& gap, std::size_t robot) {
+  const Robot& rb = gap.robots[robot];
   const TravelMatrix& m = gap.travel->matrix;
   for (const Visit& v : gap.visits) n += v.required ? 0 : 1;
   reals_.resize(5 * n);
@@ -144,38 +145,84 @@ struct Best {
   [[gnu::noinline]] void take(double r2, double c2, std::size_t i2) { r = r2, cost = c2, i = i2; }
 };
 
-template <bool kTrace, bool kAtStart>
-HillClimbOutcome climb(const Problem& gap, Tasks& k, std::vector<HillClimbStep>* trace,
-                       const Deadline* deadline) {
-  const Robot& rb = gap.robots[0];
-  const TravelMatrix& m = gap.travel->matrix;
-  const double* d = m.data().data();
-  const std::size_t ns = m.size();
-  const std::size_t n = k.n;
-  std::size_t alive_n = n;
-  auto reward_of = [&](std::size_t i, Time start) {
-    if constexpr (kAtStart) return gap.visits[k.visit[i]].reward.at(start);
-    return k.reward[i];
-  };
+// One robot's walk: where it is, its own view of the tasks (its interval's
+// latest starts and average rewards; the states are kept equal across robots),
+// and its best next task while nothing it depends on changed.
+struct Walker {
+  Tasks tasks;
+  SiteId cur{};
+  Time t = 0.0;
+  std::size_t alive_n = 0;
+  bool closed = false;  // no task has a marginal > 0 for it (stays so: tasks only go)
+  bool fresh = false;   // `best` is this robot's argmax over the free tasks now
+  Best best{0.0, 1.0, 0};
+  Walker(const Problem& gap, std::size_t r)
+      : tasks(gap, r), cur(gap.robots[r].start), t(gap.robots[r].t_begin), alive_n(tasks.n) {}
+};
 
-  HillClimbOutcome out;
-  SiteId cur = rb.start;
-  Time t = rb.t_begin;
-  out.route.visits.reserve(std::min<std::size_t>(n, 64));
-  // Reading the clock costs about as much as scanning a few dozen tasks: small
-  // gaps read it every 16 steps (a few microseconds apart at most).
-  const int clock_every = n > 256 ? 1 : 16;
-  for (;;) {
-    if (deadline && out.steps % clock_every == 0 && deadline->expired()) {
-      out.timed_out = true;
-      break;
+template <bool kTrace, bool kAtStart>
+class Climb {
+ public:
+  Climb(const Problem& gap, std::vector<HillClimbStep>* trace)
+      : gap_(gap), d_(gap.travel->matrix.data().data()), ns_(gap.travel->matrix.size()), trace_(trace) {
+    for (std::size_t r = 0; r < gap.robots.size(); ++r) walkers_.emplace_back(gap, r);
+  }
+
+  HillClimbOutcome run(const Deadline* deadline) {
+    HillClimbOutcome out;
+    const std::size_t n = walkers_[0].tasks.n;
+    out.routes.resize(walkers_.size());
+    for (Route& r : out.routes) r.visits.reserve(std::min<std::size_t>(n, 64));
+    // Reading the clock costs about as much as scanning a few dozen tasks: small
+    // gaps read it every 16 steps (a few microseconds apart at most).
+    const int clock_every = n > 256 ? 1 : 16;
+    for (;;) {
+      if (deadline && out.steps % clock_every == 0 && deadline->expired()) {
+        out.timed_out = true;
+        break;
+      }
+      ++out.steps;
+      // Every robot's best next task (rescanned only when it moved or its
+      // best was taken: a scan over fewer free tasks keeps a surviving argmax),
+      // then the robot whose step adds the most; ties: the lowest robot index.
+      Best top{0.0, 1.0, n};
+      std::size_t winner = walkers_.size();
+      for (std::size_t r = 0; r < walkers_.size(); ++r) {
+        Walker& w = walkers_[r];
+        if (w.closed) continue;
+        if (kTrace || !w.fresh) {
+          w.best = scan(w, r);
+          w.fresh = true;
+          if (w.best.i == n) w.closed = true;
+        }
+        if (w.closed) continue;
+        if (winner == walkers_.size() || w.best.r * top.cost > top.r * w.best.cost) top = w.best, winner = r;
+      }
+      if (winner == walkers_.size()) break;  // lines 12-14: every robot appends E, done
+      if constexpr (kTrace) step_of(winner)->chosen = visit_id(walkers_[winner].tasks.visit[top.i]);
+      take(out, winner, top.i);
     }
-    ++out.steps;
-    const double* row = d + idx(cur) * ns;
+    for (const Route& r : out.routes)
+      for (const ScheduledVisit& sv : r.visits) out.reward += gap_.visit(sv.visit).reward.at(sv.start);
+    return out;
+  }
+
+ private:
+  double reward_of(const Tasks& k, std::size_t i, Time start) const {
+    if constexpr (kAtStart) return gap_.visits[k.visit[i]].reward.at(start);
+    return k.reward[i];
+  }
+
+  // Robot r's argmax of the marginals at its position (best.i == n: none > 0).
+  Best scan(Walker& w, std::size_t r) {
+    Tasks& k = w.tasks;
+    const std::size_t n = k.n;
+    const double* row = d_ + idx(w.cur) * ns_;
+    const Time t = w.t;
     Best best{0.0, 1.0, n};
     if constexpr (kTrace) {
-      trace->push_back({cur, t, {}, std::nullopt});
-      HillClimbStep& step = trace->back();
+      trace_->push_back({w.cur, t, {}, std::nullopt, r});
+      HillClimbStep& step = trace_->back();
       step.marginals.reserve(n);
       for (std::size_t i = 0; i < n; ++i) {
         const Time start = std::max(t + row[k.from[i]], k.open[i]);
@@ -188,62 +235,82 @@ HillClimbOutcome climb(const Problem& gap, Tasks& k, std::vector<HillClimbStep>*
         } else if (start > k.latest[i]) {
           why = Exclusion::no_time;  // line 6: cannot do it and still reach E
         } else {
-          const double r = reward_of(i, start);
+          const double rw = reward_of(k, i, start);
           const Time cost = start - t + k.dur[i];
-          v = marginal(r, cost);
-          best.offer(r, cost, i);
+          v = marginal(rw, cost);
+          best.offer(rw, cost, i);
         }
         step.marginals.push_back({visit_id(k.visit[i]), v, why});
       }
-      if (best.i < n) step.chosen = visit_id(k.visit[best.i]);
     } else {
       // The same offers over the live tasks only, in index order, so the same
       // choice. Dropped for good: tasks on the path or mutex with it, out of
       // reach whatever the travel (t only grows: start >= t > latest stays
       // so), and with the average reward, worth <= 0 (they never win).
       std::size_t kept = 0;
-      for (std::size_t a = 0; a < alive_n; ++a) {
+      for (std::size_t a = 0; a < w.alive_n; ++a) {
         const std::uint32_t i = k.alive[a];
         if (k.state[i] != kFree || t > k.latest[i]) continue;
         if (!kAtStart && !(k.reward[i] > 0.0)) continue;
         k.alive[kept++] = i;
         const Time start = std::max(t + row[k.from[i]], k.open[i]);
-        if (start <= k.latest[i]) best.offer(reward_of(i, start), start - t + k.dur[i], i);
+        if (start <= k.latest[i]) best.offer(reward_of(k, i, start), start - t + k.dur[i], i);
       }
-      alive_n = kept;
+      w.alive_n = kept;
     }
-    if (best.i == n) break;  // lines 12-14: append E, done
-    const std::size_t c = best.i;
-    const Time start = std::max(t + row[k.from[c]], k.open[c]);
-    const Visit& chosen = gap.visits[k.visit[c]];
-    out.route.visits.push_back({visit_id(k.visit[c]), start});
-    out.reward += chosen.reward.at(start);
-    k.state[c] = kOnPath;
-    for (std::uint32_t j = k.next_in_group[c]; j != kNone && j != c; j = k.next_in_group[j])
-      k.state[j] = kMutex;
-    cur = chosen.to;
-    t = start + k.dur[c];
+    return best;
   }
-  return out;
-}
+
+  // The trace entry of robot r in the current step (the last one pushed for it).
+  HillClimbStep* step_of(std::size_t r) {
+    for (auto it = trace_->rbegin(); it != trace_->rend(); ++it)
+      if (it->robot == r) return &*it;
+    return nullptr;
+  }
+
+  // Robot r appends task c; the task and its mutex group leave every robot's graph.
+  void take(HillClimbOutcome& out, std::size_t r, std::size_t c) {
+    Walker& w = walkers_[r];
+    const Tasks& k = w.tasks;
+    const Time start = std::max(w.t + d_[idx(w.cur) * ns_ + k.from[c]], k.open[c]);
+    const Visit& chosen = gap_.visits[k.visit[c]];
+    out.routes[r].visits.push_back({visit_id(k.visit[c]), start});
+    for (Walker& o : walkers_) {
+      o.tasks.state[c] = kOnPath;
+      for (std::uint32_t j = k.next_in_group[c]; j != kNone && j != c; j = k.next_in_group[j])
+        o.tasks.state[j] = kMutex;
+      if (o.fresh && !o.closed && o.tasks.state[o.best.i] != kFree) o.fresh = false;
+    }
+    w.fresh = false;
+    w.cur = chosen.to;
+    w.t = start + k.dur[c];
+  }
+
+  const Problem& gap_;
+  const double* d_;
+  std::size_t ns_;
+  std::vector<HillClimbStep>* trace_;
+  std::deque<Walker> walkers_;  // Tasks are not movable
+};
 
 }  // namespace
 
 HillClimbOutcome hill_climb(const Problem& gap, const HillClimbOptions& options,
                             std::vector<HillClimbStep>* trace, const Deadline* deadline) {
-  Tasks tasks(gap);
   if (trace) {
-    return options.reward_at_start ? climb<true, true>(gap, tasks, trace, deadline)
-                                   : climb<true, false>(gap, tasks, trace, deadline);
+    return options.reward_at_start ? Climb<true, true>(gap, trace).run(deadline)
+                                   : Climb<true, false>(gap, trace).run(deadline);
   }
-  return options.reward_at_start ? climb<false, true>(gap, tasks, nullptr, deadline)
-                                 : climb<false, false>(gap, tasks, nullptr, deadline);
+  return options.reward_at_start ? Climb<false, true>(gap, nullptr).run(deadline)
+                                 : Climb<false, false>(gap, nullptr).run(deadline);
 }
 
 std::string format_step(const Problem& gap, const HillClimbStep& step, int number) {
   std::ostringstream os;
   os.precision(4);
-  os << "step " << number << " at " << gap.sites[idx(step.at)].name << " t=" << step.time << ":";
+  os << "step " << number;
+  if (gap.robots.size() > 1) os << ' ' << gap.robots[step.robot].name;
+  os << " at " << gap.sites[idx(step.at)].name << " t=" << step.time << ":";
   bool first = true;
   for (const TaskMarginal& mg : step.marginals) {
     os << (first ? " " : ", ") << gap.visit(mg.task).name << ' ';

@@ -20,7 +20,6 @@ class HillClimbSolver final : public Backend<HillClimbBackendOptions> {
   std::string name() const override { return "hill-climb"; }
 
   Support supports(const Problem& p) const override {
-    if (Support s = one_robot_only(p, "hill-climb"); !s.ok) return s;
     if (p.has_required())
       return {false,
               "hill-climb is a gap backend: the problem has required visits (run it through the pipeline)"};
@@ -56,9 +55,11 @@ class HillClimbSolver final : public Backend<HillClimbBackendOptions> {
     res.status = out.timed_out ? Status::time_limit : Status::feasible;
     if (out.timed_out)
       res.message = "stopped by the time limit after " + std::to_string(out.steps) + " steps";
-    res.stats["tasks"] = static_cast<double>(out.route.visits.size());
+    double tasks = 0;
+    for (const Route& r : out.routes) tasks += static_cast<double>(r.visits.size());
+    res.stats["tasks"] = tasks;
     res.stats["steps"] = out.steps;
-    res.schedule.routes = {std::move(out.route)};
+    res.schedule.routes = std::move(out.routes);
     res.objective = evaluate_objectives(p, res.schedule);
     // The anytime curve is one point: the objective hill-climbing raises (exploration reward).
     const double t = deadline.elapsed_s();

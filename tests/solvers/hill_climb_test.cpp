@@ -65,13 +65,13 @@ void expect_figure3(const Problem& p) {
   EXPECT_FALSE(trace[2].chosen);
 
   // L1, T12, T23, L3 with reward 6, accepted by the checker.
-  ASSERT_EQ(out.route.visits.size(), 2u);
-  EXPECT_EQ(p.visit(out.route.visits[0].visit).name, "T12");
-  EXPECT_EQ(out.route.visits[0].start, 0.0);
-  EXPECT_EQ(p.visit(out.route.visits[1].visit).name, "T23");
-  EXPECT_EQ(out.route.visits[1].start, 5.0);
+  ASSERT_EQ(out.routes[0].visits.size(), 2u);
+  EXPECT_EQ(p.visit(out.routes[0].visits[0].visit).name, "T12");
+  EXPECT_EQ(out.routes[0].visits[0].start, 0.0);
+  EXPECT_EQ(p.visit(out.routes[0].visits[1].visit).name, "T23");
+  EXPECT_EQ(out.routes[0].visits[1].start, 5.0);
   EXPECT_EQ(out.reward, 6.0);
-  const CheckReport rep = check(p, Schedule{{out.route}});
+  const CheckReport rep = check(p, Schedule{{out.routes[0]}});
   ASSERT_TRUE(rep.valid()) << rep.violations.front().message;
   EXPECT_EQ(rep.objective.back(), 6.0);  // exploration_reward
 }
@@ -132,9 +132,9 @@ TEST(HillClimb, ZeroCostTaskIsTakenFirst) {
   std::vector<HillClimbStep> trace;
   const auto out = hill_climb(p, {}, &trace);
   EXPECT_EQ(by_name(p, trace[0])["look"].value, kInf);
-  EXPECT_EQ(p.visit(out.route.visits.front().visit).name, "look");
+  EXPECT_EQ(p.visit(out.routes[0].visits.front().visit).name, "look");
   EXPECT_EQ(out.reward, 6.5);
-  EXPECT_TRUE(check(p, Schedule{{out.route}}).valid());
+  EXPECT_TRUE(check(p, Schedule{{out.routes[0]}}).valid());
 }
 
 TEST(HillClimb, WaitsForAWindowAndCountsTheWait) {
@@ -144,9 +144,9 @@ TEST(HillClimb, WaitsForAWindowAndCountsTheWait) {
   const auto out = hill_climb(p, {}, &trace);
   EXPECT_NEAR(by_name(p, trace[0])["T12"].value, 2.0 / 8.0, 1e-12);
   // T13 (0.25) now ties T12 (0.25) and has the higher index: T12 still wins.
-  EXPECT_EQ(p.visit(out.route.visits.front().visit).name, "T12");
-  EXPECT_EQ(out.route.visits.front().start, 3.0);
-  EXPECT_TRUE(check(p, Schedule{{out.route}}).valid());
+  EXPECT_EQ(p.visit(out.routes[0].visits.front().visit).name, "T12");
+  EXPECT_EQ(out.routes[0].visits.front().start, 3.0);
+  EXPECT_TRUE(check(p, Schedule{{out.routes[0]}}).valid());
 }
 
 TEST(HillClimb, ExcludesATaskWhoseWindowHasClosed) {
@@ -165,12 +165,12 @@ TEST(HillClimb, AverageRewardOverTheGapOrRewardAtStart) {
   std::vector<HillClimbStep> trace;
   auto out = hill_climb(p, {}, &trace);
   EXPECT_NEAR(by_name(p, trace[0])["T13"].value, 0.5, 1e-12);
-  EXPECT_EQ(p.visit(out.route.visits.front().visit).name, "T13");
+  EXPECT_EQ(p.visit(out.routes[0].visits.front().visit).name, "T13");
   trace.clear();
   out = hill_climb(p, {true}, &trace);
   EXPECT_NEAR(by_name(p, trace[0])["T13"].value, 0.0, 1e-12);
-  EXPECT_EQ(p.visit(out.route.visits.front().visit).name, "T12");
-  EXPECT_TRUE(check(p, Schedule{{out.route}}).valid());
+  EXPECT_EQ(p.visit(out.routes[0].visits.front().visit).name, "T12");
+  EXPECT_TRUE(check(p, Schedule{{out.routes[0]}}).valid());
 }
 
 TEST(HillClimb, SolverRejectsRequiredVisitsAndUnknownOptions) {
@@ -214,10 +214,10 @@ TEST(HillClimb, TracedAndUntracedScansChooseTheSame) {
       std::vector<HillClimbStep> trace;
       const HillClimbOutcome traced = hill_climb(p, {at_start}, &trace);
       const HillClimbOutcome plain = hill_climb(p, {at_start});
-      EXPECT_EQ(traced.route, plain.route) << "seed " << seed << " at_start " << at_start;
+      EXPECT_EQ(traced.routes, plain.routes) << "seed " << seed << " at_start " << at_start;
       EXPECT_EQ(traced.steps, plain.steps);
       EXPECT_EQ(trace.size(), static_cast<std::size_t>(traced.steps));
-      EXPECT_TRUE(check(p, Schedule{{plain.route}}).valid());
+      EXPECT_TRUE(check(p, Schedule{{plain.routes[0]}}).valid());
     }
   }
 }

@@ -20,6 +20,12 @@
 //     with R <= 0 its marginal is 0 and it is never taken.
 //   * Ties: the lowest visit index wins (marginals are compared as
 //     doubles, strictly, in index order).
+//   * Teams (our extension): one task graph per robot (its own start, end
+//     and interval, so its own exclusions and gap averages). Every step takes,
+//     over all robots, each robot's best next task as above, and extends the
+//     robot whose best marginal is the largest (ties: the lowest robot
+//     index); the task and its mutex group leave every robot's graph. The
+//     loop ends when no robot has a marginal > 0. One robot: Algorithm 1.
 #include <optional>
 #include <string>
 #include <vector>
@@ -50,29 +56,33 @@ struct TaskMarginal {
   Exclusion reason = Exclusion::none;
 };
 
-/// One iteration of the loop (lines 5-18): where the robot is, every task's
-/// marginal in visit order, and the task appended (none: the path is closed).
+/// One iteration of the loop (lines 5-18) for one robot: where it is, every
+/// task's marginal in visit order, and the task appended (none: this robot was
+/// not extended). A team's step has one entry per robot still open, in robot
+/// order; `chosen` is set on the extended robot's entry only.
 struct HillClimbStep {
   SiteId at{};
   Time time = 0.0;
   std::vector<TaskMarginal> marginals;
   std::optional<VisitId> chosen;
+  std::size_t robot = 0;  // index in Problem::robots
 };
 
 struct HillClimbOutcome {
-  Route route;             // tasks in order, each at its start time
-  double reward = 0.0;     // sum of reward(start) over the route
+  std::vector<Route> routes;  // per robot: tasks in order, each at its start time
+  double reward = 0.0;     // sum of reward(start) over the routes
   int steps = 0;           // iterations of the loop
   bool timed_out = false;  // the deadline stopped it; the route is still valid
 };
 
-/// Runs Algorithm 1 on `gap` (its robot's start/end/interval; its optional
+/// Runs Algorithm 1 on `gap` (its robots' start/end/interval; its optional
 /// visits are the tasks; required visits are ignored). `trace`, when given,
 /// receives every step. `deadline`, when given, is checked once per step.
 HillClimbOutcome hill_climb(const Problem& gap, const HillClimbOptions& options = {},
                             std::vector<HillClimbStep>* trace = nullptr, const Deadline* deadline = nullptr);
 
-/// "step 1 at L1 t=0: T12 0.4, T21 0.2, T31 -inf (no time), ... -> T12".
+/// "step 1 at L1 t=0: T12 0.4, T21 0.2, T31 -inf (no time), ... -> T12"; a
+/// team's entries name the robot ("step 1 robot2 at L1 ...").
 std::string format_step(const Problem& gap, const HillClimbStep& step, int number);
 
 }  // namespace exsched
