@@ -25,7 +25,6 @@ std::uint64_t uniform_below(std::mt19937_64& rng, std::uint64_t n) {
 std::vector<VisitId> draw_random_tasks(const Problem& p, std::mt19937_64& rng, int min_tasks, int max_tasks) {
   const auto span = static_cast<std::uint64_t>(std::max(0, max_tasks - min_tasks) + 1);
   const auto k = static_cast<std::size_t>(min_tasks) + uniform_below(rng, span);
-  const Robot& rb = p.robots[0];
   std::set<int> groups;
   std::vector<VisitId> pool;
   for (std::size_t i = 0; i < p.visits.size(); ++i) {
@@ -34,9 +33,13 @@ std::vector<VisitId> draw_random_tasks(const Problem& p, std::mt19937_64& rng, i
       if (v.mutex >= 0) groups.insert(v.mutex);
       continue;
     }
-    const Time start = std::max(v.window_open, rb.t_begin + p.t(rb.start, v.from));
-    if (start <= v.window_close && start + v.duration + p.t(v.to, rb.end) <= rb.t_end)
-      pool.push_back(visit_id(i));
+    for (const Robot& rb : p.robots) {  // fits some robot's interval on its own
+      const Time start = std::max(v.window_open, rb.t_begin + p.t(rb.start, v.from));
+      if (start <= v.window_close && start + v.duration + p.t(v.to, rb.end) <= rb.t_end) {
+        pool.push_back(visit_id(i));
+        break;
+      }
+    }
   }
   for (std::size_t i = pool.size(); i > 1; --i) std::swap(pool[i - 1], pool[uniform_below(rng, i)]);
   std::vector<VisitId> out;
@@ -69,7 +72,6 @@ class RandomExploration final : public Backend<RandomOptions> {
   }
 
   std::string name() const override { return "random"; }
-  Support supports(const Problem& p) const override { return one_robot_only(p, "random"); }
 
  protected:
   const OptionTable<RandomOptions>& table() const override { return table_; }
@@ -96,11 +98,13 @@ class RandomExploration final : public Backend<RandomOptions> {
     // Requests in their restricted windows, tasks in their own windows within
     // the interval of operation, all as early as possible together. Half of
     // the remaining time at most, so that the requests-only fallback has the rest.
+    // A team: the k tasks are shared out by the same search, which gives each
+    // task and request to one robot (the robots' intervals' hull bounds the windows).
     std::vector<TimedVisit> all = rr.windows;
-    const Robot& rb = p.robots[0];
+    Time t_begin = kInfTime, t_end = -kInfTime;
+    for (const Robot& rb : p.robots) t_begin = std::min(t_begin, rb.t_begin), t_end = std::max(t_end, rb.t_end);
     for (VisitId v : tasks)
-      all.push_back(
-          {v, std::max(p.visit(v).window_open, rb.t_begin), std::min(p.visit(v).window_close, rb.t_end)});
+      all.push_back({v, std::max(p.visit(v).window_open, t_begin), std::min(p.visit(v).window_close, t_end)});
     const Deadline half(deadline.remaining_s() / 2.0);
     search.deadline = &half;
     EarliestResult er = schedule_requests(p, all, search, schedulers_, o.request_solver);
@@ -119,7 +123,8 @@ class RandomExploration final : public Backend<RandomOptions> {
       res.status =
           er.status == Status::optimal || er.status == Status::feasible ? Status::feasible : er.status;
       if (!with_tasks) res.message = "the drawn tasks did not fit; requests only";
-      res.schedule.routes = {Route{std::move(er.route)}};
+      for (std::vector<ScheduledVisit>& r : routes_by_robot(er, p.robots.size()))
+        res.schedule.routes.push_back(Route{std::move(r)});
       res.objective = evaluate_objectives(p, res.schedule);
     }
     return res;

@@ -2,6 +2,7 @@
 add_library(exsched_pipeline
   ${CMAKE_CURRENT_SOURCE_DIR}/restrict.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/earliest.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/earliest_team.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/flexibility.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/gaps.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/pipeline.cpp)

@@ -72,29 +72,7 @@ class Search {
   }
 
  private:
-  bool validate(EarliestResult& r) {
-    std::vector<char> seen(p_.visits.size(), 0);
-    std::unordered_map<int, std::size_t> group;
-    for (std::size_t i = 0; i < n_; ++i) {
-      const std::size_t v = idx(ids_[i]);
-      if (seen[v]) {
-        r.status = Status::error;
-        r.message = "visit '" + p_.visits[v].name + "' is listed twice";
-        return false;
-      }
-      seen[v] = 1;
-      const int g = p_.visits[v].mutex;
-      if (g < 0) continue;
-      auto [it, fresh] = group.emplace(g, v);
-      if (!fresh) {
-        r.status = Status::infeasible;
-        r.message = "visits '" + p_.visits[it->second].name + "' and '" + p_.visits[v].name +
-                    "' share mutex group " + std::to_string(g);
-        return false;
-      }
-    }
-    return true;
-  }
+  bool validate(EarliestResult& r) { return check_visit_set(p_, ids_, r); }
 
   bool stop_now() {
     ++nodes_;
@@ -197,6 +175,30 @@ class Search {
 
 }  // namespace
 
+bool check_visit_set(const Problem& p, std::span<const VisitId> ids, EarliestResult& r) {
+  std::vector<char> seen(p.visits.size(), 0);
+  std::unordered_map<int, std::size_t> group;
+  for (const VisitId id : ids) {
+    const std::size_t v = idx(id);
+    if (seen[v]) {
+      r.status = Status::error;
+      r.message = "visit '" + p.visits[v].name + "' is listed twice";
+      return false;
+    }
+    seen[v] = 1;
+    const int g = p.visits[v].mutex;
+    if (g < 0) continue;
+    auto [it, fresh] = group.emplace(g, v);
+    if (!fresh) {
+      r.status = Status::infeasible;
+      r.message = "visits '" + p.visits[it->second].name + "' and '" + p.visits[v].name + "' share mutex group " +
+                  std::to_string(g);
+      return false;
+    }
+  }
+  return true;
+}
+
 EarliestResult schedule_earliest(const Problem& p, std::span<const TimedVisit> visits,
                                  const EarliestOptions& options) {
   for (const TimedVisit& tv : visits)
@@ -205,6 +207,7 @@ EarliestResult schedule_earliest(const Problem& p, std::span<const TimedVisit> v
       r.message = "visit index " + std::to_string(static_cast<int>(tv.visit)) + " out of range";
       return r;
     }
+  if (p.robots.size() > 1) return schedule_earliest_team(p, visits, options);
   return Search(p, visits, options).run();
 }
 

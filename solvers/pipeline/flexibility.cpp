@@ -8,9 +8,14 @@ namespace exsched {
 
 Window effective_window(const Problem& p, VisitId id) {
   const Visit& v = p.visit(id);
-  const Robot& rb = p.robots[0];
-  return {std::max(v.window_open, rb.t_begin + p.t(rb.start, v.from)),
-          std::min(v.window_close, rb.t_end - v.duration - p.t(v.to, rb.end))};
+  // A team: the hull of what each robot allows (the search then picks a robot
+  // that can do the visit at its time).
+  Window w{kInfTime, -kInfTime};
+  for (const Robot& rb : p.robots) {
+    w.open = std::min(w.open, std::max(v.window_open, rb.t_begin + p.t(rb.start, v.from)));
+    w.close = std::max(w.close, std::min(v.window_close, rb.t_end - v.duration - p.t(v.to, rb.end)));
+  }
+  return w;
 }
 
 RestrictedRequests restrict_requests(const Problem& p, const FlexibilityParams& params,

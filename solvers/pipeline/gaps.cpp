@@ -8,10 +8,10 @@
 
 namespace exsched {
 
-std::vector<Gap> gaps_between(const Problem& p, const std::vector<ScheduledVisit>& requests) {
-  const Robot& rb = p.robots[0];
+std::vector<Gap> gaps_between(const Problem& p, const std::vector<ScheduledVisit>& requests, std::size_t robot) {
+  const Robot& rb = p.robots[robot];
   std::vector<Gap> out;
-  Gap g{rb.start, rb.t_begin, rb.end, rb.t_end};
+  Gap g{rb.start, rb.t_begin, rb.end, rb.t_end, robot};
   for (const ScheduledVisit& r : requests) {
     const Visit& v = p.visit(r.visit);
     g.to = v.from;
@@ -23,6 +23,19 @@ std::vector<Gap> gaps_between(const Problem& p, const std::vector<ScheduledVisit
   g.to = rb.end;
   g.t_end = rb.t_end;
   out.push_back(g);
+  return out;
+}
+
+std::vector<Gap> team_gaps(const Problem& p, const std::vector<std::vector<ScheduledVisit>>& requests) {
+  std::vector<Gap> out;
+  for (std::size_t r = 0; r < requests.size(); ++r) {
+    std::vector<Gap> g = gaps_between(p, requests[r], r);
+    for (std::size_t k = 0; k < g.size(); ++k) g[k].index = k;
+    out.insert(out.end(), g.begin(), g.end());
+  }
+  std::stable_sort(out.begin(), out.end(), [](const Gap& a, const Gap& b) {
+    return a.t_begin != b.t_begin ? a.t_begin < b.t_begin : a.robot < b.robot;
+  });
   return out;
 }
 
@@ -39,7 +52,7 @@ GapProblem make_gap_problem(const Problem& p, const Gap& gap, const UsedVisits& 
   s.name = p.name + "/gap";
   s.sites = p.sites;
   s.travel = p.travel;  // shared, immutable
-  Robot rb = p.robots[0];
+  Robot rb = p.robots[gap.robot];
   rb.start = gap.from;
   rb.end = gap.to;
   rb.t_begin = gap.t_begin;
@@ -76,7 +89,8 @@ IntervalGaps interval_gaps(const Problem& p, const GapFill& fill) {
     return out;
   }
   out.requests = er.route;
-  out.gaps = gaps_between(p, er.route);
+  out.robot = er.robot;
+  out.gaps = team_gaps(p, routes_by_robot(er, p.robots.size()));
   UsedVisits used(p);
   for (const ScheduledVisit& sv : er.route) used.take(p, sv.visit);
   for (const Gap& g : out.gaps) {

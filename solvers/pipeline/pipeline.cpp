@@ -106,7 +106,6 @@ class Pipeline final : public Solver {
 
   Support supports(const Problem& p) const override {
     if (gap_ && !p.has_required()) return gap_->supports(p);
-    if (p.has_required()) return one_robot_only(p, "the request pipeline");
     return {};
   }
 
@@ -172,14 +171,20 @@ class Pipeline final : public Solver {
       res.message = "request restriction: " + rr.message;
       return res;
     }
-    // Step 2: the requests as early as possible inside the restricted windows.
+    // Step 2: the requests as early as possible inside the restricted windows
+    // (a team: each by one robot, chosen by the scheduler).
     EarliestResult er = schedule_requests(p, rr.windows, search, schedulers_, po.request_solver);
-    // ... or, in the same order, at the times that maximise their reward there.
-    if (const Retimer* rt = retimer(po.request_timing); rt && !er.route.empty()) {
-      const RetimeOutcome o = rt->run(p, Route{er.route}, rr.windows, &deadline);
-      add_stats(res, o, "request_");
-      if (o.replaced) er.route = o.route.visits;
-    }
+    std::vector<std::vector<ScheduledVisit>> requests = routes_by_robot(er, p.robots.size());
+    // ... or, in the same order, at the times that maximise their reward there
+    // (per robot, each robot's requests as that robot's route).
+    if (const Retimer* rt = retimer(po.request_timing); rt && !er.route.empty())
+      for (std::size_t r = 0; r < requests.size(); ++r) {
+        if (requests[r].empty() && p.robots.size() > 1) continue;
+        const RetimeOutcome o = p.robots.size() == 1 ? rt->run(p, Route{requests[r]}, rr.windows, &deadline)
+                                                     : rt->run(solo(p, r), Route{requests[r]}, rr.windows, &deadline);
+        add_stats(res, o, "request_");
+        if (o.replaced) requests[r] = o.route.visits;
+      }
     res.stats["request_orders_explored"] = static_cast<double>(er.orders);
     res.stats["request_nodes"] = static_cast<double>(er.nodes + rr.nodes);
     if (er.route.empty()) {
@@ -192,16 +197,23 @@ class Pipeline final : public Solver {
     if (static_cast<int>(opt.log_level) >= static_cast<int>(LogLevel::info)) {
       std::ostringstream os;
       os << name_ << ": f = " << rr.f << ", requests at";
-      for (const auto& sv : er.route) os << ' ' << p.visit(sv.visit).name << '@' << sv.start;
+      for (std::size_t r = 0; r < requests.size(); ++r)
+        for (const auto& sv : requests[r]) {
+          os << ' ' << p.visit(sv.visit).name << '@' << sv.start;
+          if (p.robots.size() > 1) os << " by " << p.robots[r].name;
+        }
       log(opt.log_level, LogLevel::info, os.str());
     }
 
-    // Step 3 (Section 5.2): every gap in time order; visits and mutex groups
-    // used by a request or an earlier gap are not offered again.
-    const std::vector<Gap> gaps = gaps_between(p, er.route);
+    // Step 3 (Section 5.2): every robot's gaps around its own requests, in the
+    // order they begin; visits and mutex groups used by a request or an
+    // earlier gap are not offered again.
+    const std::vector<Gap> gaps = team_gaps(p, requests);
     UsedVisits used(p);
     for (const auto& sv : er.route) used.take(p, sv.visit);
-    Route route;
+    // tasks[r][k]: what robot r does in its gap k (before its request k).
+    std::vector<std::vector<std::vector<ScheduledVisit>>> tasks_in(requests.size());
+    for (std::size_t r = 0; r < requests.size(); ++r) tasks_in[r].resize(requests[r].size() + 1);
     double tasks = 0;
     for (std::size_t k = 0; k < gaps.size(); ++k) {
       double gap_tasks = 0;
@@ -222,7 +234,7 @@ class Pipeline final : public Solver {
           if (has_schedule(g) && !g.schedule.routes.empty()) {
             for (const ScheduledVisit& sv : g.schedule.routes[0].visits) {
               const VisitId parent = gp.parent[idx(sv.visit)];
-              route.visits.push_back({parent, sv.start});
+              tasks_in[gaps[k].robot][gaps[k].index].push_back({parent, sv.start});
               used.take(p, parent);
               ++gap_tasks;
             }
@@ -237,13 +249,26 @@ class Pipeline final : public Solver {
       }
       res.stats["gap" + std::to_string(k) + "_tasks"] = gap_tasks;
       tasks += gap_tasks;
-      if (k < er.route.size()) route.visits.push_back(er.route[k]);
     }
     res.stats["gaps"] = static_cast<double>(gaps.size());
     res.stats["tasks"] = tasks;
-    res.schedule.routes = {std::move(route)};
+    res.schedule.routes.assign(requests.size(), Route{});
+    for (std::size_t r = 0; r < requests.size(); ++r) {
+      Route& route = res.schedule.routes[r];
+      for (std::size_t k = 0; k < tasks_in[r].size(); ++k) {
+        route.visits.insert(route.visits.end(), tasks_in[r][k].begin(), tasks_in[r][k].end());
+        if (k < requests[r].size()) route.visits.push_back(requests[r][k]);
+      }
+    }
     res.objective = evaluate_objectives(p, res.schedule);
     return res;
+  }
+
+  // Robot r of a team alone (for the one-robot retimer).
+  static Problem solo(const Problem& p, std::size_t r) {
+    Problem q = p;
+    q.robots = {p.robots[r]};
+    return q;
   }
 
   const Retimer* retimer(const std::string& name) const {

@@ -37,11 +37,22 @@ struct EarliestResult {
   /// `route` is the best found (possibly empty); error: bad input (message).
   Status status = Status::error;
   std::vector<ScheduledVisit> route;  // in visiting order
+  /// A team's robot (index in Problem::robots) of each entry of `route`, which
+  /// is then grouped by robot (robot 0 first), each robot's visits in visiting
+  /// order; empty for one robot.
+  std::vector<std::size_t> robot;
   double start_sum = 0.0;
   std::int64_t nodes = 0;   // search nodes expanded
   std::int64_t orders = 0;  // complete orders reached
   std::string message;
 };
+
+/// `r.route` split into `robots` routes (one robot: the route itself).
+inline std::vector<std::vector<ScheduledVisit>> routes_by_robot(const EarliestResult& r, std::size_t robots) {
+  std::vector<std::vector<ScheduledVisit>> out(robots);
+  for (std::size_t k = 0; k < r.route.size(); ++k) out[r.robot.empty() ? 0 : r.robot[k]].push_back(r.route[k]);
+  return out;
+}
 
 /// A named implementation of step 2 (the values of the option request-solver).
 struct RequestScheduler {

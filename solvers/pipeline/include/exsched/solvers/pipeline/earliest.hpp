@@ -20,7 +20,25 @@ namespace exsched {
 /// valid without the triangle inequality); and, for up to 24 visits, dominance
 /// between partial orders with the same visited set and last visit.
 /// Two visits of one mutex group cannot both be scheduled: infeasible.
+/// A team (more than one robot) goes to schedule_earliest_team.
 EarliestResult schedule_earliest(const Problem& p, std::span<const TimedVisit> visits,
                                  const EarliestOptions& options = {});
+
+/// The same search for a team: every visit is done by exactly one robot, and
+/// each node branches on a robot and a visit (the visit appended to that
+/// robot's order, at its earliest start there). Robots with the same start,
+/// end and interval are interchangeable: only the first unused one of such a
+/// class is offered (symmetry breaking), and visits are appended in
+/// non-decreasing order of their starts (every schedule is still reached,
+/// once per interleaving of equal starts only). The lower bound adds, per
+/// remaining visit, its earliest possible start over all robots and not
+/// before the last start appended; no dominance memo.
+/// The result's `route` is grouped by robot (EarliestResult::robot).
+EarliestResult schedule_earliest_team(const Problem& p, std::span<const TimedVisit> visits,
+                                      const EarliestOptions& options = {});
+
+/// The checks both searches make first: a visit listed twice (error) or two
+/// visits of one mutex group (infeasible) fill `r` and return false.
+bool check_visit_set(const Problem& p, std::span<const VisitId> ids, EarliestResult& r);
 
 }  // namespace exsched

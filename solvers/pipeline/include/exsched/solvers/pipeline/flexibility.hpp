@@ -13,7 +13,10 @@
 namespace exsched {
 
 /// A required visit's window clipped to what the interval of operation allows:
-/// [max(open, t_begin + travel(start, from)), min(close, t_end - duration - travel(to, end))].
+/// [max(open, t_begin + travel(start, from)), min(close, t_end - duration - travel(to, end))];
+/// for a team, the smallest window holding every robot's one. A team's
+/// flexibility f is feasible when the team can serve the restricted windows
+/// (schedule_earliest_team: each request by one robot).
 Window effective_window(const Problem& p, VisitId v);
 
 struct FlexibilityParams {

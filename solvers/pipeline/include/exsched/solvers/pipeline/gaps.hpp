@@ -20,10 +20,18 @@ struct Gap {
   Time t_begin = 0.0;
   SiteId to{};
   Time t_end = 0.0;
+  std::size_t robot = 0;  // whose gap (index in Problem::robots)
+  std::size_t index = 0;  // team_gaps: its place among that robot's gaps (k above)
 };
 
-/// The n + 1 gaps around n requests given in visiting order.
-std::vector<Gap> gaps_between(const Problem& p, const std::vector<ScheduledVisit>& requests);
+/// The n + 1 gaps around n requests given in visiting order, of robot `robot`.
+std::vector<Gap> gaps_between(const Problem& p, const std::vector<ScheduledVisit>& requests, std::size_t robot = 0);
+
+/// A team's gaps: every robot's gaps around its own requests (requests[r]:
+/// robot r's, in visiting order), all in the order they begin (ties: the
+/// lower robot index; one robot: gaps_between's order). The pipeline fills
+/// them in this order, so every robot's early gaps come before anyone's late ones.
+std::vector<Gap> team_gaps(const Problem& p, const std::vector<std::vector<ScheduledVisit>>& requests);
 
 /// What earlier gaps (and the requests) have used up.
 struct UsedVisits {
@@ -39,7 +47,7 @@ struct GapProblem {
 };
 
 /// One gap as a Problem: the parent's sites, the SAME shared travel matrix
-/// (no copy), a robot over the gap, objectives [optional_reward
+/// (no copy), the gap's robot over the gap, objectives [optional_reward
 /// "exploration_reward"], and the parent's optional visits that are not used
 /// yet, not in a used mutex group, and that could fit the gap on their own
 /// (the others would only ever be excluded by any gap backend).
@@ -53,7 +61,8 @@ struct IntervalGaps {
   Status status = Status::optimal;   // not optimal: steps 1-2 failed, `message` says why, no gaps
   std::string message;
   std::vector<ScheduledVisit> requests;  // the scheduled requests, in visiting order
-  std::vector<Gap> gaps;             // requests.size() + 1 gaps, in time order
+  std::vector<std::size_t> robot;        // a team's robot per request (EarliestResult::robot)
+  std::vector<Gap> gaps;             // requests.size() + robots gaps, in team_gaps' order
   std::vector<GapProblem> problems;  // problems[k] is gaps[k] (possibly without visits)
 };
 
