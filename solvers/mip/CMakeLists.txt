@@ -60,6 +60,7 @@ add_library(exsched_mip STATIC
   ${CMAKE_CURRENT_SOURCE_DIR}/models/gap_rounding.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/models/gap_rewards.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/models/request_model.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/models/request_team_model.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/models/mps.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/models/write_model.cpp)
 add_library(exsched::mip ALIAS exsched_mip)

@@ -31,11 +31,6 @@ EarliestResult schedule_earliest_mip(const Problem& p, std::span<const TimedVisi
       res.message = "visit index " + std::to_string(idx(tv.visit)) + " does not exist";
       return res;
     }
-  if (p.robots.size() != 1) {
-    res.status = Status::error;
-    res.message = "request scheduling models exactly one robot";
-    return res;
-  }
   if (visits.empty()) {
     res.status = Status::optimal;
     return res;
@@ -70,7 +65,7 @@ EarliestResult schedule_earliest_mip(const Problem& p, std::span<const TimedVisi
     default: res.status = Status::error; break;
   }
   if (out.has_solution && res.status != Status::infeasible && res.status != Status::error) {
-    if (auto route = model.decode(out.x)) {
+    if (auto route = model.decode(out.x, p.robots.size() > 1 ? &res.robot : nullptr)) {
       res.route = std::move(*route);
       for (const ScheduledVisit& sv : res.route) res.start_sum += sv.start;
     } else {

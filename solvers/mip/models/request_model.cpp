@@ -12,6 +12,10 @@ constexpr double kTimeEps = 1e-9;
 }
 
 RequestModel::RequestModel(const Problem& p, std::vector<RequestItem> items) : p_(&p), items_(std::move(items)) {
+  if (p.robots.size() > 1) {
+    build_team();
+    return;
+  }
   const Robot& r = p.robots.at(0);
   const int n = static_cast<int>(items_.size());
   mip_.name = (p.name.empty() ? std::string("problem") : p.name) + "-requests";
@@ -71,7 +75,9 @@ RequestModel::RequestModel(const Problem& p, std::vector<RequestItem> items) : p
     }
 }
 
-std::optional<std::vector<ScheduledVisit>> RequestModel::decode(const std::vector<double>& x) const {
+std::optional<std::vector<ScheduledVisit>> RequestModel::decode(const std::vector<double>& x,
+                                                                std::vector<std::size_t>* robot) const {
+  if (team_) return decode_team(x, robot);
   const int n = static_cast<int>(items_.size());
   std::vector<int> order(static_cast<std::size_t>(n));
   std::iota(order.begin(), order.end(), 0);
@@ -96,6 +102,7 @@ std::optional<std::vector<ScheduledVisit>> RequestModel::decode(const std::vecto
 }
 
 std::optional<std::vector<double>> RequestModel::encode(const std::vector<ScheduledVisit>& route) const {
+  if (team_) return std::nullopt;
   const int n = static_cast<int>(items_.size());
   if (static_cast<int>(route.size()) != n) return std::nullopt;
   std::vector<double> x(static_cast<std::size_t>(mip_.lp.num_cols()), 0.0);

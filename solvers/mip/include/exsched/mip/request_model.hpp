@@ -17,6 +17,17 @@
 // only consecutive ones) is exact when the separations obey the triangle
 // inequality (exact() says whether they do); otherwise the model is stricter
 // than the problem and its schedules are still valid.
+//
+// A team (more than one robot) adds an assignment: y_ir = 1 when robot r
+// serves visit i (only robots whose interval allows the visit on its own),
+//   sum_r y_ir = 1,   sum_r E_ir y_ir <= t_i <= sum_r L_ir y_ir
+// (E_ir, L_ir as above with robot r's start, end and interval; t_i's bounds
+// are their hull), and every separation row holds only when both visits are
+// on the same robot: per robot r, the rows above relaxed by M (2 - y_ir - y_jr)
+// with M the largest slack any of them needs; two visits that fit no order
+// get y_ir + y_jr <= 1. When all robots are the same, visit i may use robots
+// 0..i only (symmetry breaking). exact() checks the triangle inequality
+// through every robot's start and end.
 #include <optional>
 #include <string>
 #include <vector>
@@ -47,8 +58,12 @@ class RequestModel {
 
   /// The visits in the order of their t values, each at its earliest start
   /// along that order; nullopt if that misses a window (not for model solutions).
-  std::optional<std::vector<ScheduledVisit>> decode(const std::vector<double>& x) const;
+  /// A team: grouped by robot (robot 0 first), each robot's visits in the
+  /// order of their t values; `robot` (required then) gets each entry's robot.
+  std::optional<std::vector<ScheduledVisit>> decode(const std::vector<double>& x,
+                                                    std::vector<std::size_t>* robot = nullptr) const;
   /// Column vector of a route holding every item; nullopt when it misses one.
+  /// One robot only (a team's model answers nullopt).
   std::optional<std::vector<double>> encode(const std::vector<ScheduledVisit>& route) const;
 
  private:
@@ -60,6 +75,11 @@ class RequestModel {
     int i, j, col;  // col = -1: fixed order i before j
   };
   std::vector<Pair> pairs_;
+  void build_team();
+  std::optional<std::vector<ScheduledVisit>> decode_team(const std::vector<double>& x,
+                                                         std::vector<std::size_t>* robot) const;
+  bool team_ = false;
+  std::vector<std::vector<int>> y_col_;  // a team's y_ir columns, -1: robot r cannot serve visit i
   MipModel mip_;
   std::string reason_;
   bool exact_ = true;

@@ -21,7 +21,8 @@ enum class MipEngine {
 /// Schedules every visit of `visits` inside its given window, minimising the
 /// sum of start times (RequestModel). Same contract as schedule_earliest():
 /// status optimal / feasible (first_feasible) / infeasible / node_limit /
-/// time_limit / error; route in visiting order at earliest starts; nodes =
+/// time_limit / error; route in visiting order at earliest starts (a team:
+/// grouped by robot, EarliestResult::robot, as schedule_earliest_team); nodes =
 /// branch-and-bound nodes; orders = 0. When the travel times break the
 /// triangle inequality on these visits the MIP would be stricter than the
 /// problem, so the exact order search schedule_earliest() answers instead
