@@ -257,6 +257,8 @@ void add_generate(CLI::App& app) {
   office->add_option("--reward", reward, "exploration reward: informed (Eq. 5) or uniform (1.0)")->capture_default_str();
   office->add_option("--truth", op.truth, "the truth's family: eq3 (the paper's) or two-bump")->capture_default_str();
   office->add_option("--door-model", op.door_model, "a door-model file as the truth (docs/formats.md)");
+  office->add_option("--robots", op.robots, "robots sharing the building, all from the home lobby (the same requests)")
+      ->capture_default_str()->check(CLI::Range(1, static_cast<int>(kMaxRobots)));
   office->add_option("-o,--output", out, "output file (default: stdout)");
   office->callback([] {
     if (reward == "informed") op.exploration_reward = ExplorationReward::informed;

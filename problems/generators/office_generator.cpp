@@ -29,8 +29,14 @@ Problem generate_office(const OfficeParams& params) {
   spec.request_model = &truth;
   spec.exploration = params.exploration_reward;
   spec.learner = nullptr;  // no observations: Eq. 5 makes every door worth 1
+  if (params.robots < 1 || params.robots > static_cast<int>(kMaxRobots))
+    throw InputError("office.robots: " + std::to_string(params.robots) + " is not in 1.." + std::to_string(kMaxRobots));
   Problem p = office::make_interval_problem(b, spec);
   validate(p, spec.name);
+  if (params.robots == 1) return p;
+  p = with_robots(std::move(p), static_cast<std::size_t>(params.robots), "office.robots");
+  p.name += "-r" + std::to_string(params.robots);
+  validate(p, p.name);
   return p;
 }
 

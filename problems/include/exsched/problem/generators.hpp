@@ -26,6 +26,10 @@ struct OfficeParams {
   std::string truth = "eq3";
   /// When set, a door-model file (docs/formats.md) is the truth; no truth is drawn.
   std::string door_model;
+  /// Robots sharing the building (1..kMaxRobots), all from the home lobby over
+  /// the same interval (with_robots); the requests are the same as for one
+  /// robot (drawn jointly feasible for one), so figures compare across teams.
+  int robots = 1;
 };
 /// Section 6.1's interval: the building is office::default_building(), the
 /// robot leaves its home (the E1 lobby of floor 8) at 0 and returns by
