@@ -26,5 +26,6 @@ add_subdirectory(bench)
 add_subdirectory(mip)
 add_subdirectory(orienteering)
 add_subdirectory(dp)
+add_subdirectory(pipeline)
 add_subdirectory(timing)
 
