@@ -1,5 +1,6 @@
 // Exact "as early as possible" scheduling of a set of visits (Section 5.1, step 2).
 #include "exsched/solvers/pipeline/earliest.hpp"
+#include "search_budget.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -24,7 +25,8 @@ class Search {
         opt_(o),
         n_(visits.size()),
         end_(p.robots[0].end),
-        t_end_(p.robots[0].t_end) {
+        t_end_(p.robots[0].t_end),
+        budget_{o} {
     for (const TimedVisit& tv : visits) {
       const Visit& v = p.visit(tv.visit);
       ids_.push_back(tv.visit);
@@ -51,41 +53,18 @@ class Search {
     if (!validate(r)) return r;
     const Robot& rb = p_.robots[0];
     dfs(0, rb.start, rb.t_begin, 0.0, 0);
-    r.nodes = nodes_;
     r.orders = orders_;
     if (have_best_) {
       r.start_sum = best_sum_;
       for (std::size_t k = 0; k < n_; ++k) r.route.push_back({ids_[best_order_[k]], best_start_[k]});
     }
-    if (stopped_ != Status::optimal) {
-      r.status = stopped_;
-      r.message = std::string("search stopped by the ") +
-                  (stopped_ == Status::node_limit ? "node limit" : "time limit") + " after " +
-                  std::to_string(nodes_) + " nodes";
-    } else if (have_best_) {
-      r.status = opt_.first_feasible ? Status::feasible : Status::optimal;
-    } else {
-      r.status = Status::infeasible;
-      r.message = "no order of the " + std::to_string(n_) + " visits fits their windows and the interval";
-    }
+    budget_.finish(r, have_best_,
+                   "no order of the " + std::to_string(n_) + " visits fits their windows and the interval");
     return r;
   }
 
  private:
   bool validate(EarliestResult& r) { return check_visit_set(p_, ids_, r); }
-
-  bool stop_now() {
-    ++nodes_;
-    if (opt_.node_limit >= 0 && nodes_ > opt_.node_limit) {
-      stopped_ = Status::node_limit;
-      return true;
-    }
-    if (opt_.deadline && (nodes_ & 255) == 0 && opt_.deadline->expired()) {
-      stopped_ = Status::time_limit;
-      return true;
-    }
-    return false;
-  }
 
   // True when a stored state with this set and last visit is at least as good
   // (free no later, sum no larger): every completion of ours is one of its.
@@ -99,7 +78,7 @@ class Search {
   }
 
   void dfs(std::size_t depth, SiteId cur, Time t, double sum, std::uint64_t mask) {
-    if (stopped_ != Status::optimal || done_ || stop_now()) return;
+    if (budget_.stopped != Status::optimal || done_ || budget_.stop_now()) return;
     if (depth == n_) {
       if (t + m_(cur, end_) > t_end_ + kEps) return;
       ++orders_;
@@ -143,7 +122,7 @@ class Search {
       order_.pop_back();
       start_.pop_back();
       visited_[j] = 0;
-      if (stopped_ != Status::optimal || done_) return;
+      if (budget_.stopped != Status::optimal || done_) return;
     }
   }
 
@@ -163,9 +142,8 @@ class Search {
   bool use_memo_ = false;
   std::unordered_map<std::uint64_t, std::vector<std::pair<Time, double>>> memo_;
 
-  std::int64_t nodes_ = 0;
+  detail::SearchBudget budget_;
   std::int64_t orders_ = 0;
-  Status stopped_ = Status::optimal;  // optimal: not stopped
   bool done_ = false;
   bool have_best_ = false;
   double best_sum_ = kInfTime;
@@ -201,12 +179,7 @@ bool check_visit_set(const Problem& p, std::span<const VisitId> ids, EarliestRes
 
 EarliestResult schedule_earliest(const Problem& p, std::span<const TimedVisit> visits,
                                  const EarliestOptions& options) {
-  for (const TimedVisit& tv : visits)
-    if (static_cast<int>(tv.visit) < 0 || idx(tv.visit) >= p.visits.size()) {
-      EarliestResult r;
-      r.message = "visit index " + std::to_string(static_cast<int>(tv.visit)) + " out of range";
-      return r;
-    }
+  if (auto bad = detail::bad_index(p, visits)) return *bad;
   if (p.robots.size() > 1) return schedule_earliest_team(p, visits, options);
   return Search(p, visits, options).run();
 }

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "exsched/solvers/pipeline/earliest.hpp"
+#include "search_budget.hpp"
 
 namespace exsched {
 
@@ -15,7 +16,7 @@ constexpr double kEps = 1e-9;
 class TeamSearch {
  public:
   TeamSearch(const Problem& p, std::span<const TimedVisit> visits, const EarliestOptions& o)
-      : p_(p), m_(p.travel->matrix), opt_(o), n_(visits.size()), robots_(p.robots.size()) {
+      : p_(p), m_(p.travel->matrix), opt_(o), n_(visits.size()), robots_(p.robots.size()), budget_{o} {
     for (const TimedVisit& tv : visits) {
       const Visit& v = p.visit(tv.visit);
       ids_.push_back(tv.visit);
@@ -60,7 +61,6 @@ class TeamSearch {
     EarliestResult r;
     if (!check_visit_set(p_, ids_, r)) return r;
     dfs(0, 0.0, -kInfTime);
-    r.nodes = nodes_;
     r.orders = orders_;
     if (have_best_) {
       r.start_sum = best_sum_;
@@ -72,18 +72,9 @@ class TeamSearch {
             r.robot.push_back(rb);
           }
     }
-    if (stopped_ != Status::optimal) {
-      r.status = stopped_;
-      r.message = std::string("search stopped by the ") +
-                  (stopped_ == Status::node_limit ? "node limit" : "time limit") + " after " +
-                  std::to_string(nodes_) + " nodes";
-    } else if (have_best_) {
-      r.status = opt_.first_feasible ? Status::feasible : Status::optimal;
-    } else {
-      r.status = Status::infeasible;
-      r.message = "no assignment and order of the " + std::to_string(n_) + " visits to the " +
-                  std::to_string(robots_) + " robots fits their windows and the intervals";
-    }
+    budget_.finish(r, have_best_,
+                   "no assignment and order of the " + std::to_string(n_) + " visits to the " +
+                       std::to_string(robots_) + " robots fits their windows and the intervals");
     return r;
   }
 
@@ -92,19 +83,6 @@ class TeamSearch {
     std::size_t robot, visit;
     Time start;
   };
-
-  bool stop_now() {
-    ++nodes_;
-    if (opt_.node_limit >= 0 && nodes_ > opt_.node_limit) {
-      stopped_ = Status::node_limit;
-      return true;
-    }
-    if (opt_.deadline && (nodes_ & 255) == 0 && opt_.deadline->expired()) {
-      stopped_ = Status::time_limit;
-      return true;
-    }
-    return false;
-  }
 
   bool fits(std::size_t r, std::size_t j, Time s) const {
     return s <= close_[j] + kEps && s + dur_[j] + tail_[r * n_ + j] <= p_.robots[r].t_end + kEps;
@@ -123,7 +101,7 @@ class TeamSearch {
   // each robot's visits keep their order and earliest starts), and the
   // interleavings of the robots' orders are not enumerated again.
   void dfs(std::size_t depth, double sum, Time last) {
-    if (stopped_ != Status::optimal || done_ || stop_now()) return;
+    if (budget_.stopped != Status::optimal || done_ || budget_.stop_now()) return;
     if (depth == n_) {
       for (std::size_t r = 0; r < robots_; ++r)
         if (t_[r] + m_(cur_[r], p_.robots[r].end) > p_.robots[r].t_end + kEps) return;
@@ -179,7 +157,7 @@ class TeamSearch {
       t_[r] = t;
       used_[r] = used;
       visited_[j] = 0;
-      if (stopped_ != Status::optimal || done_) return;
+      if (budget_.stopped != Status::optimal || done_) return;
     }
   }
 
@@ -199,9 +177,8 @@ class TeamSearch {
   std::vector<std::vector<std::tuple<Time, std::size_t, std::size_t>>> children_;
   std::vector<Step> path_, best_;
 
-  std::int64_t nodes_ = 0;
+  detail::SearchBudget budget_;
   std::int64_t orders_ = 0;
-  Status stopped_ = Status::optimal;  // optimal: not stopped
   bool done_ = false;
   bool have_best_ = false;
   double best_sum_ = kInfTime;
@@ -211,12 +188,7 @@ class TeamSearch {
 
 EarliestResult schedule_earliest_team(const Problem& p, std::span<const TimedVisit> visits,
                                       const EarliestOptions& options) {
-  for (const TimedVisit& tv : visits)
-    if (static_cast<int>(tv.visit) < 0 || idx(tv.visit) >= p.visits.size()) {
-      EarliestResult r;
-      r.message = "visit index " + std::to_string(static_cast<int>(tv.visit)) + " out of range";
-      return r;
-    }
+  if (auto bad = detail::bad_index(p, visits)) return *bad;
   return TeamSearch(p, visits, options).run();
 }
 
