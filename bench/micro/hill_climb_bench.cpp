@@ -35,7 +35,8 @@ std::vector<Problem> office_gaps() {
   std::vector<Problem> out;
   const GapFill by_hill_climb = [](const GapProblem& gp) {
     std::vector<VisitId> taken;
-    for (const auto& sv : hill_climb(gp.problem).routes[0].visits) taken.push_back(gp.parent[idx(sv.visit)]);
+    const HillClimbOutcome climbed = hill_climb(gp.problem);  // named: a temporary's routes[0] would dangle
+    for (const auto& sv : climbed.routes[0].visits) taken.push_back(gp.parent[idx(sv.visit)]);
     return taken;
   };
   for (const Problem& p : office_intervals())

@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <deque>
 #include <limits>
 #include <sstream>
 #include <unordered_map>
@@ -42,6 +41,9 @@ class Tasks {
   Tasks(const Problem& gap, std::size_t robot);
   Tasks(const Tasks&) = delete;  // the views point into this object's own storage
   Tasks& operator=(const Tasks&) = delete;
+  // A move keeps the vectors' heap buffers, so the views stay valid.
+  Tasks(Tasks&&) noexcept = default;
+  Tasks& operator=(Tasks&&) noexcept = default;
   std::size_t n = 0;
   // Per task:
   const Time* open = nullptr;   // window_open
@@ -165,6 +167,7 @@ class Climb {
  public:
   Climb(const Problem& gap, std::vector<HillClimbStep>* trace)
       : gap_(gap), d_(gap.travel->matrix.data().data()), ns_(gap.travel->matrix.size()), trace_(trace) {
+    walkers_.reserve(gap.robots.size());
     for (std::size_t r = 0; r < gap.robots.size(); ++r) walkers_.emplace_back(gap, r);
   }
 
@@ -182,6 +185,13 @@ class Climb {
         break;
       }
       ++out.steps;
+      if (walkers_.size() == 1) {  // one robot: Algorithm 1 without the choice of a robot
+        const Best b = scan(walkers_[0], 0);
+        if (b.i == n) break;
+        if constexpr (kTrace) trace_->back().chosen = visit_id(walkers_[0].tasks.visit[b.i]);
+        take(out, 0, b.i);
+        continue;
+      }
       // Every robot's best next task (rescanned only when it moved or its
       // best was taken: a scan over fewer free tasks keeps a surviving argmax),
       // then the robot whose step adds the most; ties: the lowest robot index.
@@ -290,7 +300,7 @@ class Climb {
   const double* d_;
   std::size_t ns_;
   std::vector<HillClimbStep>* trace_;
-  std::deque<Walker> walkers_;  // Tasks are not movable
+  std::vector<Walker> walkers_;
 };
 
 }  // namespace
