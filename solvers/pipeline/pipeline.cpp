@@ -138,12 +138,15 @@ class Pipeline final : public Solver {
     if (gap_) {  // the same seed too: as if the gap backend were called directly
       gap_opt.time_limit_s = deadline.remaining_s();
       r = gap_->solve(p, gap_opt);
-      if (has_schedule(r) && r.schedule.routes.size() == 1)
-        if (const Retimer* rt = retimer(po.retime)) {
-          const RetimeOutcome o = rt->run(p, r.schedule.routes[0], {}, &deadline);
+      // Each robot's route on its own: one robot's times do not constrain another's.
+      if (const Retimer* rt = retimer(po.retime); rt && has_schedule(r))
+        for (std::size_t k = 0; k < r.schedule.routes.size(); ++k) {
+          if (p.robots.size() > 1 && r.schedule.routes[k].visits.empty()) continue;
+          const RetimeOutcome o = p.robots.size() == 1 ? rt->run(p, r.schedule.routes[k], {}, &deadline)
+                                                       : rt->run(solo(p, k), r.schedule.routes[k], {}, &deadline);
           add_stats(r, o, "");
           if (o.replaced) {
-            r.schedule.routes[0] = o.route;
+            r.schedule.routes[k] = o.route;
             r.objective = evaluate_objectives(p, r.schedule);
             if (r.status == Status::optimal) r.status = Status::feasible;  // the proof was for other times
             r.bound.reset();

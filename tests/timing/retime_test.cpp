@@ -10,6 +10,7 @@
 #include "exsched/problem/check.hpp"
 #include "exsched/problem/office/interval_problem.hpp"
 #include "exsched/problem/office/requests.hpp"
+#include "exsched/solvers/pipeline/gaps.hpp"
 #include "exsched/solvers/registry.hpp"
 
 namespace exsched {
@@ -81,6 +82,45 @@ TEST(Retime, GapToursRetimedByIpoptAreValidAndNeverWorse) {
       EXPECT_EQ(a.schedule.routes[0].visits[i].visit, b.schedule.routes[0].visits[i].visit);
   }
   EXPECT_GT(replaced, 0);  // some tour somewhere gained: the test is not vacuous
+}
+
+// A team without requests (one gap, two robots): every robot's tour is
+// retimed on its own, the visits and their order stay, the schedule stays
+// valid and the exploration reward never falls.
+TEST(Retime, EveryTourOfATeamIsRetimedOnItsOwn) {
+  double replaced = 0;
+  for (std::uint64_t seed = 1; seed <= kIntervals; ++seed) {
+    const auto li = learned_interval(seed);
+    const IntervalGaps between = interval_gaps(li->problem);
+    ASSERT_EQ(between.status, Status::optimal) << between.message;
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < between.problems.size(); ++i)
+      if (between.problems[i].problem.visits.size() > between.problems[k].problem.visits.size()) k = i;
+    const Problem team = with_robots(between.problems[k].problem, 2);
+    SolveOptions o;
+    o.node_limit = 300;  // the same tours with and without the post-pass
+    o.log_level = LogLevel::quiet;
+    const Result a = make_solver("sails")->solve(team, o);
+    o.params = {{"retime", "ipopt"}};
+    const Result b = make_solver("sails")->solve(team, o);
+    ASSERT_TRUE(has_schedule(a) && has_schedule(b)) << b.message;
+    const CheckReport ra = check(team, a.schedule), rb = check(team, b.schedule);
+    ASSERT_TRUE(rb.valid()) << rb.violations.front().message;
+    for (std::size_t i = 0; i < team.objectives.size(); ++i) {
+      EXPECT_NEAR(rb.objective[i], b.objective[i], 1e-9);
+      if (team.objectives[i].kind == ObjectiveKind::optional_reward) {
+        EXPECT_GE(rb.objective[i], ra.objective[i] - 1e-9);
+      }
+    }
+    ASSERT_EQ(b.schedule.routes.size(), 2u);
+    for (std::size_t r = 0; r < 2; ++r) {
+      ASSERT_EQ(a.schedule.routes[r].visits.size(), b.schedule.routes[r].visits.size());
+      for (std::size_t i = 0; i < a.schedule.routes[r].visits.size(); ++i)
+        EXPECT_EQ(a.schedule.routes[r].visits[i].visit, b.schedule.routes[r].visits[i].visit);
+    }
+    replaced += b.stats.at("retime_replaced");
+  }
+  EXPECT_GE(replaced, 1.0) << "Ipopt improved no tour of any team";
 }
 
 TEST(Retime, RequestTimingRaisesTheRequestRewardInsideTheRestrictedWindows) {
