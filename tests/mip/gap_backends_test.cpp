@@ -12,6 +12,7 @@
 #include "exsched/mip/gap_model.hpp"
 #include "exsched/problem/generators.hpp"
 #include "gap_backends_support.hpp"
+#include "test_support.hpp"
 
 namespace exsched::mip {
 namespace {
@@ -25,15 +26,16 @@ using testing::shape_of;
 using testing::expect_agree;
 using testing::brute_force_optimum;
 
-// 240 gaps with mutexes, windows, traversals: the three agree to 1e-6.
+// 240 gaps with mutexes, windows, traversals: the three agree to 1e-6
+// (the sanitizer build: one gap in kSanitizerSample, test_support.hpp).
 TEST(GapBackends, MipCbcGlpkAgreeOn240SeededGaps) {
   int nontrivial = 0;
-  for (int k = 0; k < 240; ++k) {
+  for (int k = 0; k < 240; k += exsched::testing::kSanitizerSample) {
     const Problem p = random_gap(10'000 + static_cast<std::uint64_t>(k), shape_of(k));
     SCOPED_TRACE(p.name);
     if (expect_agree(p, true) > 0) ++nontrivial;
   }
-  EXPECT_GE(nontrivial, 200);  // most gaps have something worth doing
+  EXPECT_GE(nontrivial, 200 / exsched::testing::kSanitizerSample);  // most gaps have something worth doing
 }
 
 // OPTW-like: depot start = end, point visits with windows, 12 to 20 visits.

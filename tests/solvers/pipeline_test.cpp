@@ -10,6 +10,7 @@
 #include "exsched/solvers/pipeline/gaps.hpp"
 #include "exsched/solvers/registry.hpp"
 #include "solver_fixtures.hpp"
+#include "test_support.hpp"
 
 namespace exsched {
 namespace {
@@ -192,7 +193,8 @@ double start_sum(const Result& r, bool all_visits) {
 TEST(Pipeline, EveryRequestSolverGivesTheSameEarliestRequests) {
   for (const char* backend : {"hill-climb", "random"}) {
     auto solver = make_solver(backend);
-    for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    // Six office seeds; the sanitizer build takes the first two (test_support.hpp).
+    for (std::uint64_t seed = 1; seed <= (exsched::testing::kSanitizerBuild ? 2u : 6u); ++seed) {
       const Problem p = office(seed);
       SolveOptions o;
       o.seed = seed;
