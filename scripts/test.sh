@@ -33,6 +33,8 @@ run_preset() {
 }
 run_slurm() { stage "slurm"; ./scripts/test-slurm.sh; }
 run_fuzz() { stage "fuzz (build and ${FUZZ_SECONDS:-10} s per target)"; ./scripts/fuzz.sh "${FUZZ_SECONDS:-10}"; }
+# The stage times are printed on failure too (the stage that failed last).
+trap 'status=$?; if [ $status -ne 0 ]; then stage ""; printf "== stage times until the failure (total %d s)\n%s" "$SECONDS" "$timings"; fi' EXIT
 stage "setup (installs what is missing)"
 ./scripts/setup.sh
 case "$which" in

@@ -152,7 +152,8 @@ TEST(BenchRun, ARealBackendAboveTheMemoryLimitIsRecordedAsMemoryLimit) {
   ASSERT_EQ(by.size(), 2u) << r.err;
   EXPECT_EQ(by["glpk"]["status"], "memory_limit") << by["glpk"];
   EXPECT_TRUE(by["glpk"]["check"].is_null()) << by["glpk"];
-  EXPECT_EQ(by["ils"]["status"], "feasible") << by["ils"];
+  // ils runs to its limit on 1,000 visits under the sanitizers, with its incumbent.
+  EXPECT_TRUE(by["ils"]["status"] == "feasible" || by["ils"]["status"] == "time_limit") << by["ils"];
   EXPECT_TRUE(by["ils"]["check"]["valid"].get<bool>()) << by["ils"];
 }
 
