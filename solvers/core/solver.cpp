@@ -77,11 +77,6 @@ Result Solver::solve(const Problem& p, const SolveOptions& opt) {
 
 Support Solver::supports(const Problem&) const { return {}; }
 
-Support one_robot_only(const Problem& p, const std::string& backend) {
-  if (p.robots.size() == 1) return {};
-  return {false, backend + " plans one robot; the problem has a team of " + std::to_string(p.robots.size())};
-}
-
 Deadline::Deadline(double seconds) : start_(std::chrono::steady_clock::now()), limit_s_(seconds) {}
 double Deadline::elapsed_s() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();

@@ -86,10 +86,6 @@ struct Support {
   std::string reason;  // when !ok
 };
 
-/// For backends that plan one robot: unsupported, naming `backend`, when `p`
-/// has a team.
-Support one_robot_only(const Problem& p, const std::string& backend);
-
 /// The backend contract. A caller runs `solve`, which is the same for every
 /// backend: it starts the clock (everything the backend does, model building
 /// and primal starts included, counts against SolveOptions::time_limit_s),
