@@ -17,18 +17,16 @@ Standard deviations are over trials (sample std, ddof = 1).
 """
 import argparse
 import csv
-import gzip
 import json
 import os
-import sys
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+import simrecords  # noqa: E402
+from simrecords import last_values, mean_std  # noqa: E402
 
-SCHEMA = "exsched-simulate/1"
 LEARNERS = ["kernel", "gaussian", "spline"]
 TRUTHS = ["eq3", "two-bump"]
 ALGORITHMS = ["informed", "uninformed"]
@@ -38,53 +36,13 @@ KERNEL_FLOOR = 0.062  # results/paper/README.md: Eq. 4's error with unlimited da
 
 
 def fail(msg):
-    print("learner_figures: " + msg, file=sys.stderr)
-    sys.exit(2)
+    simrecords.fail("learner_figures", msg)
 
 
 def load(path):
     """{(truth, learner, algorithm): {trial: {interval: record}}}."""
-    out = {}
-    try:
-        f = gzip.open(path, "rt", encoding="utf-8") if path.endswith(".gz") else open(path, encoding="utf-8")
-    except OSError as e:
-        fail(f"{path}: {e.strerror}")
-    with f:
-        for n, line in enumerate(f, 1):
-            try:
-                r = json.loads(line)
-            except json.JSONDecodeError as e:
-                fail(f"{path}:{n}: not JSON ({e.msg})")
-            if r.get("schema") != SCHEMA or "learner" not in r or "truth" not in r:
-                fail(f"{path}:{n}: not a {SCHEMA} record with learner and truth")
-            key = (r["truth"], r["learner"], r["algorithm"])
-            out.setdefault(key, {}).setdefault(r["trial"], {})[r["interval"]] = r
-    return out
-
-
-def mean_std(values):
-    v = np.asarray(values, dtype=float)
-    if v.size == 0:
-        return float("nan"), float("nan")
-    return float(v.mean()), float(v.std(ddof=1)) if v.size > 1 else 0.0
-
-
-def series(trials, key):
-    by = {}
-    for recs in trials.values():
-        for i, r in recs.items():
-            if r.get(key) is not None:
-                by.setdefault(i, []).append(r[key])
-    return {i: mean_std(v) for i, v in sorted(by.items())}
-
-
-def last_values(trials, key):
-    vals = []
-    for recs in trials.values():
-        with_key = [i for i, r in recs.items() if r.get(key) is not None]
-        if with_key:
-            vals.append(recs[max(with_key)][key])
-    return vals
+    return simrecords.load("learner_figures", path, lambda r: (r["truth"], r["learner"], r["algorithm"]),
+                           required=("learner", "truth"))
 
 
 def plot(data, key, ylabel, title, path, marker=None):
@@ -95,14 +53,8 @@ def plot(data, key, ylabel, title, path, marker=None):
                 trials = data.get((truth, learner, alg))
                 if not trials:
                     continue
-                s = series(trials, key)
-                xs = np.asarray(list(s))
-                ms = np.asarray([v[0] for v in s.values()])
-                ss = np.asarray([v[1] for v in s.values()])
-                c = COLORS[learner]
-                ax.plot(xs, ms, color=c, marker=marker, markersize=4, linestyle="-" if alg == "informed" else "--",
-                        label=f"{learner}, {alg}")
-                ax.fill_between(xs, ms - ss, ms + ss, color=c, alpha=0.12, linewidth=0)
+                simrecords.band(ax, trials, key, COLORS[learner], f"{learner}, {alg}",
+                                "-" if alg == "informed" else "--", marker)
         ax.set_title(TRUTH_TEXT[truth])
         ax.set_xlabel("interval")
         ax.grid(alpha=0.3)

@@ -28,6 +28,7 @@ void add_simulate(CLI::App& app, int& exit_code) {
     std::string learner = "kernel", truth = "eq3", door_model;
     bool quiet = false;
     std::string request_timing = "earliest";
+    int robots = 1;
   };
   static Args a;
   cmd->add_option("--algorithms", a.algorithms,
@@ -59,6 +60,10 @@ void add_simulate(CLI::App& app, int& exit_code) {
                   "earliest|ipopt: requests as early as possible, or timed by Ipopt for the highest modelled "
                   "success in their restricted windows (docs/timing.md)")
       ->capture_default_str();
+  cmd->add_option("--robots", a.robots,
+                  "a team of M robots from home: each request served by one, every robot's observations "
+                  "feed the one learned model (docs/simulation.md)")
+      ->capture_default_str();
   int* code = &exit_code;
   cmd->callback([code] {
     SimulationConfig c;
@@ -78,6 +83,7 @@ void add_simulate(CLI::App& app, int& exit_code) {
           office::read_door_model(a.door_model, office::default_building(), c.requests.length));
     }
     c.request_timing = a.request_timing;
+    c.robots = a.robots;
     validate(c);
     // Fail before the work, not after it: the file is written once, at the end.
     const std::filesystem::path dir = std::filesystem::path(a.output).parent_path();

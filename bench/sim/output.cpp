@@ -46,6 +46,7 @@ nlohmann::ordered_json to_json(const SimulationConfig& c, const IntervalRecord& 
   j["expected_delivered"] = r.expected_delivered;
   j["observations"] = r.total_observations;
   j["request_timing"] = c.request_timing;
+  j["robots"] = c.robots;
   if (r.door_observations.empty())
     j["door_observations"] = nullptr;
   else

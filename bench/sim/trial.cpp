@@ -32,6 +32,8 @@ void validate(const SimulationConfig& c) {
     throw InputError("requests.length: the interval must be a whole number of minutes (the learner's grid)");
   if (c.request_timing != "earliest" && c.request_timing != "ipopt")
     throw InputError("--request-timing: must be earliest or ipopt, got '" + c.request_timing + "'");
+  if (c.robots < 1 || c.robots > static_cast<int>(kMaxRobots))
+    throw InputError("--robots: must be in 1.." + std::to_string(kMaxRobots) + ", got " + std::to_string(c.robots));
 }
 
 namespace {
@@ -90,11 +92,16 @@ std::vector<IntervalRecord> run_trial(const SimulationConfig& c, int trial, std:
     spec.exploration_tasks = alg.exploration_tasks;
     spec.exploration = alg.reward;
     spec.learner = alg.learns ? &learner->samples() : nullptr;  // Eq. 5 for every learner
-    const Problem p = office::make_interval_problem(b, spec);
+    const Problem p =
+        with_robots(office::make_interval_problem(b, spec), static_cast<std::size_t>(c.robots), "--robots");
 
     opt.seed = stream_seed(c.seed, trial, Stream::solver, k);
     const Result r = solver->solve(p, opt);
     rec.status = to_string(r.status);
+    // A backend without teams would leave every robot home in every interval:
+    // say so once instead of recording a run of empty intervals.
+    if (r.status == Status::unsupported)
+      throw InputError("--algorithms: " + alg.name + " cannot plan this interval (" + r.message + ")");
 
     std::vector<double> u(spec.requests.size());
     std::mt19937_64 delivery_rng(stream_seed(c.seed, trial, Stream::deliveries, k));

@@ -41,6 +41,10 @@ struct SimulationConfig {
   /// (earliest: as early as possible; ipopt: at the times of highest modelled
   /// success inside the restricted windows, docs/timing.md).
   std::string request_timing = "earliest";
+  /// `--robots M`: a team of M identical robots from home over the interval
+  /// (with_robots). Every request is served by one of them, each explores on
+  /// its own, and every robot's observations feed the one learned model.
+  int robots = 1;
 };
 
 /// Throws InputError naming the option (--trials, --intervals, ...) when a
