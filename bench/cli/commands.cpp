@@ -30,19 +30,6 @@ LogLevel log_level_from(const std::string& s) {
   throw InputError("--log-level: unknown level '" + s + "' (known: quiet, warning, info, debug)");
 }
 
-Params parse_opts(const std::vector<std::string>& kvs) {
-  Params p;
-  for (const auto& kv : kvs) {
-    const auto eq = kv.find('=');
-    if (eq == std::string::npos || eq == 0)
-      throw InputError("--opt: expected KEY=VALUE, got '" + kv + "'");
-    const std::string k = kv.substr(0, eq);
-    if (p.count(k)) throw InputError("--opt: option '" + k + "' given twice");
-    p[k] = kv.substr(eq + 1);
-  }
-  return p;
-}
-
 void emit(const std::string& out_path, const std::string& text) {
   if (out_path.empty() || out_path == "-") {
     std::cout << text;
@@ -180,7 +167,7 @@ void add_solve(CLI::App& app) {
     so.node_limit = nodes;
     so.relative_gap = gap;
     so.log_level = log_level_from(level);
-    so.params = parse_opts(opts);
+    so.params = parse_params(opts);
     validate_params(backend, solver->options(), so.params);
     if (!model_out.empty()) {
       // The model the backend would build from its --opt values (validated above).

@@ -29,6 +29,7 @@ void add_simulate(CLI::App& app, int& exit_code) {
     bool quiet = false;
     std::string request_timing = "earliest";
     int robots = 1;
+    std::vector<std::string> opts;
   };
   static Args a;
   cmd->add_option("--algorithms", a.algorithms,
@@ -64,6 +65,9 @@ void add_simulate(CLI::App& app, int& exit_code) {
                   "a team of M robots from home: each request served by one, every robot's observations "
                   "feed the one learned model (docs/simulation.md)")
       ->capture_default_str();
+  cmd->add_option("--opt", a.opts,
+                  "backend option KEY=VALUE for every algorithm whose backend has it (repeatable; "
+                  "`exsched backends --options`)");
   int* code = &exit_code;
   cmd->callback([code] {
     SimulationConfig c;
@@ -84,6 +88,7 @@ void add_simulate(CLI::App& app, int& exit_code) {
     }
     c.request_timing = a.request_timing;
     c.robots = a.robots;
+    c.params = parse_params(a.opts);
     validate(c);
     // Fail before the work, not after it: the file is written once, at the end.
     const std::filesystem::path dir = std::filesystem::path(a.output).parent_path();

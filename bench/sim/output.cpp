@@ -47,10 +47,15 @@ nlohmann::ordered_json to_json(const SimulationConfig& c, const IntervalRecord& 
   j["observations"] = r.total_observations;
   j["request_timing"] = c.request_timing;
   j["robots"] = c.robots;
+  j["options"] = c.params;
   if (r.door_observations.empty())
     j["door_observations"] = nullptr;
   else
     j["door_observations"] = r.door_observations;
+  if (r.minute_observations.empty())
+    j["minute_observations"] = nullptr;
+  else
+    j["minute_observations"] = r.minute_observations;
   return j;
 }
 

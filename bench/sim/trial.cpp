@@ -1,6 +1,8 @@
 // One algorithm through one trial (Section 6.1, 6.3): plan, check, execute,
 // learn, measure, interval after interval.
+#include <algorithm>
 #include <cmath>
+#include <map>
 #include <memory>
 #include <random>
 #include <string>
@@ -34,6 +36,21 @@ void validate(const SimulationConfig& c) {
     throw InputError("--request-timing: must be earliest or ipopt, got '" + c.request_timing + "'");
   if (c.robots < 1 || c.robots > static_cast<int>(kMaxRobots))
     throw InputError("--robots: must be in 1.." + std::to_string(kMaxRobots) + ", got " + std::to_string(c.robots));
+  if (c.params.count("request-timing") && c.request_timing != "earliest")
+    throw InputError("--opt: request-timing is given by --request-timing too; give one of them");
+  std::map<std::string, bool> used;
+  for (const auto& [k, v] : c.params) used[k] = false;
+  for (const Algorithm& a : c.algorithms) {
+    const std::unique_ptr<Solver> s = make_solver(a.backend);
+    const std::vector<OptionSpec> specs = s->options();
+    Params mine;
+    for (const auto& [k, v] : c.params)
+      if (std::any_of(specs.begin(), specs.end(), [&](const OptionSpec& o) { return o.name == k; }))
+        mine[k] = v, used[k] = true;
+    validate_params(a.backend, specs, mine);  // a bad value, named
+  }
+  for (const auto& [k, u] : used)
+    if (!u) throw InputError("--opt: no algorithm's backend has the option '" + k + "'");
 }
 
 namespace {
@@ -66,8 +83,10 @@ std::vector<IntervalRecord> run_trial(const SimulationConfig& c, int trial, std:
   SolveOptions opt;
   opt.time_limit_s = c.time_limit_s;
   opt.log_level = LogLevel::quiet;
-  for (const OptionSpec& o : solver->options())  // the pipeline's option; `random` has none
+  for (const OptionSpec& o : solver->options()) {  // the pipeline's option; `random` has none
     if (o.name == "request-timing" && c.request_timing != "earliest") opt.params["request-timing"] = c.request_timing;
+    if (auto it = c.params.find(o.name); it != c.params.end()) opt.params[o.name] = it->second;
+  }
 
   office::RequestDrawParams test_params = c.requests;
   test_params.count = c.test_requests;
@@ -141,6 +160,12 @@ std::vector<IntervalRecord> run_trial(const SimulationConfig& c, int trial, std:
       rec.door_observations.resize(doors);
       for (std::size_t d = 0; d < doors; ++d)
         rec.door_observations[d] = static_cast<int>(learner->samples().observation_count(office::door_id(d)));
+      rec.minute_observations.assign(static_cast<std::size_t>(minutes), 0);
+      for (std::size_t d = 0; d < doors; ++d)
+        for (const office::Observation& o : learner->samples().observations(office::door_id(d))) {
+          const int m = std::clamp(static_cast<int>(std::floor(o.t - kT0)), 0, minutes - 1);
+          ++rec.minute_observations[static_cast<std::size_t>(m)];
+        }
     }
     out.push_back(std::move(rec));
   }

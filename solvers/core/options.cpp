@@ -103,4 +103,16 @@ void validate_params(const std::string& backend, const std::vector<OptionSpec>& 
   }
 }
 
+Params parse_params(const std::vector<std::string>& items) {
+  Params p;
+  for (const std::string& kv : items) {
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos || eq == 0) throw InputError("--opt: expected KEY=VALUE, got '" + kv + "'");
+    const std::string k = kv.substr(0, eq);
+    if (p.count(k)) throw InputError("--opt: option '" + k + "' given twice");
+    p[k] = kv.substr(eq + 1);
+  }
+  return p;
+}
+
 }  // namespace exsched

@@ -79,8 +79,17 @@ TEST(SimulateCli, SmallRunWritesOneLinePerTrialAlgorithmInterval) {
     EXPECT_EQ(j.at("rejected"), false);
     EXPECT_EQ(j.at("success_rate").is_null(), n % 3 != 2);
     EXPECT_EQ(j.at("door_observations").is_null(), n % 3 != 2);
+    EXPECT_EQ(j.at("minute_observations").is_null(), n % 3 != 2);
+    EXPECT_EQ(j.at("robots"), 1);
     if (n % 3 == 2) {
       EXPECT_EQ(j.at("door_observations").size(), 203U);
+      // Both views count every stored observation once.
+      int by_door = 0, by_minute = 0;
+      for (const auto& x : j.at("door_observations")) by_door += x.get<int>();
+      for (const auto& x : j.at("minute_observations")) by_minute += x.get<int>();
+      EXPECT_EQ(j.at("minute_observations").size(), 30U);
+      EXPECT_EQ(by_minute, by_door);
+      EXPECT_EQ(static_cast<std::size_t>(by_door), j.at("observations").get<std::size_t>());
     }
     ++n;
   }
@@ -120,6 +129,12 @@ TEST(SimulateCli, BadArgumentsAreOneLineAndExitTwo) {
       {"--door-model " + exsched::testing::source_path("tests/data/bad/door_model_duplicate_door.txt").string() + o,
        "door_model_duplicate_door.txt: line 4: door D7-01 given twice (first on line 3)"},
       {"--door-model /no/such/file.txt" + o, "/no/such/file.txt: cannot open"},
+      {"--robots 0" + o, "--robots: must be in 1..64"},
+      {"--robots 65" + o, "--robots: must be in 1..64"},
+      {"--opt reward-at-start" + o, "--opt: expected KEY=VALUE"},
+      {"--opt no-such-option=1" + o, "no algorithm's backend has the option 'no-such-option'"},
+      {"--algorithms informed --opt reward-at-start=maybe" + o, "reward-at-start"},
+      {"--request-timing ipopt --opt request-timing=earliest" + o, "give one of them"},
   };
   for (const Case& c : cases) {
     const Ran r = run(d, c.args);
@@ -131,6 +146,27 @@ TEST(SimulateCli, BadArgumentsAreOneLineAndExitTwo) {
   // No temporary file is left behind by the failed write either.
   for (const auto& e : fs::directory_iterator(d))
     EXPECT_TRUE(e.path().filename() == "stderr.txt" || e.path().filename() == "stdout.txt") << e.path();
+  fs::remove_all(d);
+}
+
+TEST(SimulateCli, TeamScriptWritesTheTableAndFigures) {
+  // scripts/team-simulation.sh end to end on a tiny protocol: one run per team
+  // size and one with the --opt variant, then scripts/team_figures.py.
+  const fs::path d = scratch();
+  const std::string cmd = "cd " + exsched::testing::source_path(".").string() +
+                          " && EXSCHED_CLI=" + exsched::testing::cli_path() +
+                          " ROBOTS='1 2' ALGORITHMS=informed,none TRIALS=2 INTERVALS=4 VARIANT_TRIALS=1 THREADS=1 OUT=" +
+                          d.string() + " ./scripts/team-simulation.sh >" + (d / "log.txt").string() + " 2>&1";
+  const int status = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << read_text(d / "log.txt");
+  for (const char* f : {"m1.jsonl.gz", "m2.jsonl.gz", "m1-retime-ipopt.jsonl.gz", "m2-retime-ipopt.jsonl.gz",
+                        "run.json", "team.csv", "team_error.png", "team_success.png", "team_minutes.png"})
+    EXPECT_TRUE(fs::exists(d / f)) << f;
+  const std::string readme = read_text(d / "README.md");
+  for (const char* row : {"| 1 | informed | 2 |", "| 2 | informed | 2 |", "| 1 | none | 2 |", "| 2 | none | 2 |",
+                          "| 1 | informed, retime=ipopt | 1 |", "| 2 | informed, retime=ipopt | 1 |"})
+    EXPECT_NE(readme.find(row), std::string::npos) << row << "\n" << readme;
+  EXPECT_NE(readme.find("solves without a schedule: **0**"), std::string::npos) << readme;
   fs::remove_all(d);
 }
 

@@ -14,6 +14,7 @@
 #include "exsched/problem/office/door_learner.hpp"
 #include "exsched/problem/office/requests.hpp"
 #include "exsched/sim/algorithm.hpp"
+#include "exsched/solvers/options.hpp"
 
 namespace exsched::sim {
 
@@ -45,6 +46,9 @@ struct SimulationConfig {
   /// (with_robots). Every request is served by one of them, each explores on
   /// its own, and every robot's observations feed the one learned model.
   int robots = 1;
+  /// `--opt KEY=VALUE`: backend options, given to every algorithm whose
+  /// backend has the option (validate: each key must belong to at least one).
+  Params params;
 };
 
 /// Throws InputError naming the option (--trials, --intervals, ...) when a
@@ -78,6 +82,10 @@ struct IntervalRecord {
   std::size_t total_observations = 0;  // stored by the robot so far
   /// Figure 8, after the last interval only: observations per door, in door order.
   std::vector<int> door_observations;
+  /// After the last interval only: observations over all doors per minute of
+  /// the interval, minute m counting the times in [m, m + 1) (the last also
+  /// its end): where in the half hour the model has its data.
+  std::vector<int> minute_observations;
 };
 
 /// One algorithm through one trial: `intervals` records, in order.

@@ -37,6 +37,11 @@ struct OptionSpec {
 void validate_params(const std::string& backend, const std::vector<OptionSpec>& specs,
                      const Params& params);
 
+/// `KEY=VALUE` items (the command line's repeated `--opt`) as Params. Throws
+/// InputError ("--opt: expected KEY=VALUE, got 'x'", "--opt: option 'k' given
+/// twice") naming the item.
+Params parse_params(const std::vector<std::string>& items);
+
 namespace option_detail {
 // Parsers shared by validate_params and the tables' setters (false: not of the type).
 bool parse_bool(const std::string& v, bool& out);

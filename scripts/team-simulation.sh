@@ -1,0 +1,83 @@
+#!/usr/bin/env bash
+# Beyond the paper: the Section 6 experiment with teams of robots.
+#   ./scripts/team-simulation.sh
+# installs what is missing (scripts/setup.sh), builds Release, then for each
+# team size M runs
+#   exsched simulate --robots M --algorithms $ALGORITHMS --trials $TRIALS ...
+# into OUT/m<M>.jsonl (gzipped afterwards), writes OUT/run.json and
+# scripts/team_figures.py writes OUT/team_error.png, team_success.png,
+# team.csv and README.md.
+#
+# Environment (optional):
+#   EXSCHED_CLI=path   use this exsched binary; skip setup and build
+#   ROBOTS="1 2 3"     team sizes
+#   ALGORITHMS=...     default informed,uninformed,none
+#   TRIALS, INTERVALS, SEED, THREADS   the protocol (default 30, 100, 1, nproc)
+#   VARIANT_OPT=K=V    a second run per team size with `--opt K=V` (default
+#                      retime=ipopt: the exploration tours retimed for the
+#                      exact-time reward; empty skips it) of
+#   VARIANT_ALGORITHMS (default informed) with VARIANT_TRIALS trials (default 10)
+#   OUT=dir            output folder (default results/team/simulation)
+# docs/simulation.md describes --robots and the output.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+ROBOTS="${ROBOTS:-1 2 3}"
+ALGORITHMS="${ALGORITHMS:-informed,uninformed,none}"
+VARIANT_OPT="${VARIANT_OPT-retime=ipopt}"
+VARIANT_ALGORITHMS="${VARIANT_ALGORITHMS:-informed}"
+VARIANT_TRIALS="${VARIANT_TRIALS:-10}"
+TRIALS="${TRIALS:-30}"
+INTERVALS="${INTERVALS:-100}"
+SEED="${SEED:-1}"
+THREADS="${THREADS:-$(nproc)}"
+OUT="${OUT:-results/team/simulation}"
+
+now() { date +%s.%N; }
+elapsed() { awk -v a="$1" -v b="$(now)" 'BEGIN { printf "%.1f", b - a }'; }
+if [ -z "${EXSCHED_CLI:-}" ]; then
+  ./scripts/setup.sh
+  ./scripts/build.sh release
+  EXSCHED_CLI=build/release/bin/exsched
+fi
+[ -x "$EXSCHED_CLI" ] || { echo "team-simulation: no executable $EXSCHED_CLI" >&2; exit 2; }
+for m in $ROBOTS; do
+  [[ "$m" =~ ^[1-9][0-9]*$ ]] || { echo "team-simulation: ROBOTS: '$m' is not a team size" >&2; exit 2; }
+done
+
+mkdir -p "$OUT"
+runs=""
+# one_run FILE TRIALS ALGORITHMS [--opt K=V]: a simulate run into OUT/FILE.gz, listed in run.json
+one_run() {
+  local file="$1" trials="$2" algorithms="$3"
+  shift 3
+  local cmd=("$EXSCHED_CLI" simulate --robots "$m" --algorithms "$algorithms" --trials "$trials"
+             --intervals "$INTERVALS" --seed "$SEED" --threads "$THREADS" "$@" --quiet -o "$OUT/$file")
+  echo "team-simulation: ${cmd[*]}"
+  local t_run
+  t_run=$(now)
+  "${cmd[@]}"  # exit 1 (a rejected schedule or none) or 2 (bad input) stops the script
+  local run_s
+  run_s=$(elapsed "$t_run")
+  gzip -9 -f "$OUT/$file"
+  [ -n "$runs" ] && runs="$runs,"
+  runs="$runs
+  {\"command\": \"$(printf '%s ' "${cmd[@]}" | sed 's/ $//')\", \"file\": \"$file.gz\", \"robots\": $m, \"wall_s\": $run_s}"
+}
+for m in $ROBOTS; do
+  one_run "m$m.jsonl" "$TRIALS" "$ALGORITHMS"
+  if [ -n "$VARIANT_OPT" ] && [ "$VARIANT_TRIALS" -gt 0 ]; then
+    one_run "m$m-${VARIANT_OPT//[^a-z0-9]/-}.jsonl" "$VARIANT_TRIALS" "$VARIANT_ALGORITHMS" --opt "$VARIANT_OPT"
+  fi
+done
+
+commit=$(git rev-parse --short=12 HEAD 2>/dev/null || echo unknown)
+dirty=$(git status --porcelain 2>/dev/null | grep -q . && echo true || echo false)
+cpu=$(grep -m1 'model name' /proc/cpuinfo 2>/dev/null | sed 's/.*: //' || echo unknown)
+cat > "$OUT/run.json" <<JSON
+{"seed": $SEED, "threads": $THREADS, "nproc": $(nproc), "cpu": "$cpu", "commit": "$commit", "dirty_tree": $dirty,
+ "date": "$(date -u +%Y-%m-%d)",
+ "runs": [$runs
+ ]}
+JSON
+/usr/bin/python3 scripts/team_figures.py "$OUT/run.json"
