@@ -45,6 +45,9 @@ for m in $ROBOTS; do
   [[ "$m" =~ ^[1-9][0-9]*$ ]] || { echo "team-simulation: ROBOTS: '$m' is not a team size" >&2; exit 2; }
 done
 
+# The code's state before the runs write into OUT (which may be in the tree).
+commit=$(git rev-parse --short=12 HEAD 2>/dev/null || echo unknown)
+dirty=$(git status --porcelain 2>/dev/null | grep -q . && echo true || echo false)
 mkdir -p "$OUT"
 runs=""
 # one_run FILE TRIALS ALGORITHMS [--opt K=V]: a simulate run into OUT/FILE.gz, listed in run.json
@@ -71,8 +74,6 @@ for m in $ROBOTS; do
   fi
 done
 
-commit=$(git rev-parse --short=12 HEAD 2>/dev/null || echo unknown)
-dirty=$(git status --porcelain 2>/dev/null | grep -q . && echo true || echo false)
 cpu=$(grep -m1 'model name' /proc/cpuinfo 2>/dev/null | sed 's/.*: //' || echo unknown)
 cat > "$OUT/run.json" <<JSON
 {"seed": $SEED, "threads": $THREADS, "nproc": $(nproc), "cpu": "$cpu", "commit": "$commit", "dirty_tree": $dirty,
