@@ -44,9 +44,22 @@ def load(path):
     return simrecords.load("team_figures", path, key, required=("robots", "options"))
 
 
+def grid(n, height):
+    """A figure of n panels, two per row."""
+    cols = min(n, 2)
+    rows = (n + cols - 1) // cols
+    fig, axes = plt.subplots(rows, cols, figsize=(6.5 * cols, height * rows), sharey=True, squeeze=False)
+    flat = [ax for row in axes for ax in row]
+    for ax in flat[n:]:
+        ax.set_visible(False)
+    for row in axes:
+        row[0].set_ylabel("")
+    return fig, flat[:n], [row[0] for row in axes]
+
+
 def plot(data, teams, algorithms, key, ylabel, title, path, marker=None):
-    fig, axes = plt.subplots(1, len(algorithms), figsize=(5.5 * len(algorithms), 4.5), sharey=True, squeeze=False)
-    for ax, alg in zip(axes[0], algorithms):
+    fig, panels, left = grid(len(algorithms), 4.0)
+    for ax, alg in zip(panels, algorithms):
         for k, m in enumerate(teams):
             trials = data.get((m, alg))
             if trials:
@@ -56,9 +69,10 @@ def plot(data, teams, algorithms, key, ylabel, title, path, marker=None):
         ax.set_xlabel("interval")
         ax.grid(alpha=0.3)
         ax.legend(fontsize="small")
-    axes[0][0].set_ylabel(ylabel)
+    for ax in left:
+        ax.set_ylabel(ylabel)
     if key == "model_error":
-        axes[0][0].set_ylim(bottom=0)
+        panels[0].set_ylim(bottom=0)
     fig.suptitle(title)
     fig.tight_layout()
     fig.savefig(path, dpi=120)
@@ -79,8 +93,8 @@ def minute_shares(trials):
 
 
 def plot_minutes(data, teams, algorithms, path):
-    fig, axes = plt.subplots(1, len(algorithms), figsize=(5.5 * len(algorithms), 4.0), sharey=True, squeeze=False)
-    for ax, alg in zip(axes[0], algorithms):
+    fig, panels, left = grid(len(algorithms), 3.6)
+    for ax, alg in zip(panels, algorithms):
         for k, m in enumerate(teams):
             shares = minute_shares(data.get((m, alg), {}))
             if shares:
@@ -90,7 +104,8 @@ def plot_minutes(data, teams, algorithms, path):
         ax.set_xlabel("minute of the interval")
         ax.grid(alpha=0.3)
         ax.legend(fontsize="small")
-    axes[0][0].set_ylabel("% of the observations stored")
+    for ax in left:
+        ax.set_ylabel("% of the observations stored")
     fig.suptitle("When in the half hour the model has its data (after the last interval, all trials)")
     fig.tight_layout()
     fig.savefig(path, dpi=120)
