@@ -2,7 +2,7 @@
 # Reproduces the paper's Section 6 (Figures 6, 7, 8) from scratch:
 #   ./scripts/reproduce-paper.sh
 # installs what is missing (scripts/setup.sh), builds Release
-# (scripts/build.sh release), runs the full protocol (30 trials x 100
+# (scripts/build.sh release exsched: the program only), runs the full protocol (30 trials x 100
 # intervals x the five algorithms, and informed ILS beyond the paper,
 # --threads $(nproc)) into
 # results/paper/simulation.jsonl (then gzipped), then scripts/paper_figures.py writes
@@ -35,7 +35,7 @@ build_s=0
 if [ -z "${EXSCHED_CLI:-}" ]; then
   ./scripts/setup.sh
   t_build=$(now)
-  ./scripts/build.sh release
+  ./scripts/build.sh release exsched
   build_s=$(elapsed "$t_build")
   EXSCHED_CLI=build/release/bin/exsched
 fi

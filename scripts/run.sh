@@ -15,7 +15,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/setup.sh
-./scripts/build.sh release
+./scripts/build.sh release exsched
 exsched=build/release/bin/exsched
 out=results/default
 jobs="${EXSCHED_JOBS:-$(nproc)}"

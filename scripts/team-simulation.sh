@@ -37,7 +37,7 @@ now() { date +%s.%N; }
 elapsed() { awk -v a="$1" -v b="$(now)" 'BEGIN { printf "%.1f", b - a }'; }
 if [ -z "${EXSCHED_CLI:-}" ]; then
   ./scripts/setup.sh
-  ./scripts/build.sh release
+  ./scripts/build.sh release exsched
   EXSCHED_CLI=build/release/bin/exsched
 fi
 [ -x "$EXSCHED_CLI" ] || { echo "team-simulation: no executable $EXSCHED_CLI" >&2; exit 2; }
