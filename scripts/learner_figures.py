@@ -15,9 +15,7 @@ the algorithms informed and uninformed) and its wall time. Writes into DIR
                         the data (every number in it is computed here)
 Standard deviations are over trials (sample std, ddof = 1).
 """
-import argparse
 import csv
-import json
 import os
 
 import matplotlib
@@ -33,16 +31,6 @@ ALGORITHMS = ["informed", "uninformed"]
 COLORS = {"kernel": "tab:blue", "gaussian": "tab:red", "spline": "tab:green"}
 TRUTH_TEXT = {"eq3": "Eq. 3 truth (the paper's)", "two-bump": "two-bump truth"}
 KERNEL_FLOOR = 0.062  # results/paper/README.md: Eq. 4's error with unlimited data (eq4_limits)
-
-
-def fail(msg):
-    simrecords.fail("learner_figures", msg)
-
-
-def load(path):
-    """{(truth, learner, algorithm): {trial: {interval: record}}}."""
-    return simrecords.load("learner_figures", path, lambda r: (r["truth"], r["learner"], r["algorithm"]),
-                           required=("learner", "truth"))
 
 
 def plot(data, key, ylabel, title, path, marker=None):
@@ -74,22 +62,7 @@ def fmt(m_s, digits=3):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("run")
-    ap.add_argument("--out")
-    args = ap.parse_args()
-    try:
-        with open(args.run, encoding="utf-8") as f:
-            run = json.load(f)
-    except (OSError, json.JSONDecodeError) as e:
-        fail(f"{args.run}: {e}")
-    base = os.path.dirname(os.path.abspath(args.run))
-    out = args.out or base
-    data = {}
-    for r in run["runs"]:
-        data.update(load(os.path.join(base, r["file"])))
-    if not data:
-        fail("no records")
+    run, out, data = simrecords.load_runs("learner_figures", __doc__, lambda r: (r["truth"], r["learner"], r["algorithm"]), required=("learner", "truth"))
 
     plot(data, "model_error", "mean |learned - true| probability",
          "Model error per learner (mean over trials, band: one std; dashed: uninformed)",

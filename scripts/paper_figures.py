@@ -29,6 +29,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402  (a dependency of Debian's matplotlib)
+from simrecords import mean_std  # noqa: E402
 
 SCHEMA = "exsched-simulate/1"
 PAPER_ORDER = ["informed", "uninformed", "random", "none", "no-learning"]
@@ -80,13 +81,6 @@ def load(path):
     if not data:
         fail(f"{path}: no records")
     return data, order
-
-
-def mean_std(values):
-    v = np.asarray(values, dtype=float)
-    if v.size == 0:
-        return float("nan"), float("nan")
-    return float(v.mean()), float(v.std(ddof=1)) if v.size > 1 else 0.0
 
 
 def color(alg, order):

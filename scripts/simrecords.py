@@ -1,8 +1,10 @@
 """Reading `exsched simulate` output (schema exsched-simulate/1, docs/simulation.md)
 for the figure scripts: records by key, means and sample standard deviations
 over trials, and the curve of one field against the interval."""
+import argparse
 import gzip
 import json
+import os
 import sys
 
 import numpy as np  # a dependency of Debian's matplotlib
@@ -34,6 +36,33 @@ def load(prog, path, key, required=()):
                 fail(prog, f"{path}:{n}: not a {SCHEMA} record with {', '.join(required) or 'its fields'}")
             out.setdefault(key(r), {}).setdefault(r["trial"], {})[r["interval"]] = r
     return out
+
+
+def load_runs(prog, description, key, required=()):
+    """The command line `RUN.json [--out DIR]` of a figure script: RUN.json
+    lists its runs ({"runs": [{"file": ..., ...}]}, files relative to it).
+    Returns (run, out, data) with data as load() makes it, over every file."""
+    ap = argparse.ArgumentParser(description=description, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("run")
+    ap.add_argument("--out")
+    args = ap.parse_args()
+    try:
+        with open(args.run, encoding="utf-8") as f:
+            run = json.load(f)
+    except (OSError, json.JSONDecodeError) as e:
+        fail(prog, f"{args.run}: {e}")
+    base = os.path.dirname(os.path.abspath(args.run))
+    data = {}
+    for r in run.get("runs", []):
+        data.update(load(prog, os.path.join(base, r["file"]), key, required))
+    if not data:
+        fail(prog, "no records")
+    out = args.out or base
+    try:
+        os.makedirs(out, exist_ok=True)
+    except OSError as e:
+        fail(prog, f"--out {out}: {e.strerror}")
+    return run, out, data
 
 
 def mean_std(values):

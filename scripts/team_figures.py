@@ -15,9 +15,7 @@ algorithms) and its wall time. Writes into DIR (default: the folder of RUN.json)
                     (every number in it is computed here)
 Standard deviations are over trials (sample std, ddof = 1).
 """
-import argparse
 import csv
-import json
 import os
 
 import matplotlib
@@ -31,17 +29,11 @@ COLORS = ["tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple", "tab:b
 STYLES = ["-", "--", ":", "-."]
 
 
-def fail(msg):
-    simrecords.fail("team_figures", msg)
-
-
-def load(path):
-    """{(robots, algorithm): {trial: {interval: record}}}; an algorithm run with
-    backend options is named with them ("informed, retime=ipopt")."""
-    def key(r):
-        opts = ", ".join(f"{k}={v}" for k, v in sorted(r["options"].items()))
-        return r["robots"], r["algorithm"] + (", " + opts if opts else "")
-    return simrecords.load("team_figures", path, key, required=("robots", "options"))
+def team_key(r):
+    """(robots, algorithm); an algorithm run with backend options is named
+    with them ("informed, retime=ipopt")."""
+    opts = ", ".join(f"{k}={v}" for k, v in sorted(r["options"].items()))
+    return r["robots"], r["algorithm"] + (", " + opts if opts else "")
 
 
 def grid(n, height):
@@ -118,22 +110,7 @@ def per_interval_mean(trials, key):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("run")
-    ap.add_argument("--out")
-    args = ap.parse_args()
-    try:
-        with open(args.run, encoding="utf-8") as f:
-            run = json.load(f)
-    except (OSError, json.JSONDecodeError) as e:
-        fail(f"{args.run}: {e}")
-    base = os.path.dirname(os.path.abspath(args.run))
-    out = args.out or base
-    data = {}
-    for r in run["runs"]:
-        data.update(load(os.path.join(base, r["file"])))
-    if not data:
-        fail("no records")
+    run, out, data = simrecords.load_runs("team_figures", __doc__, team_key, required=("robots", "options"))
     teams = sorted({m for m, _ in data})
     algorithms = []
     for _, a in sorted(data, key=lambda k: k[0]):
