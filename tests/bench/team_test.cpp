@@ -5,6 +5,8 @@
 // is one line naming the field, exit 2.
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include "bench_util.hpp"
 #include "exsched/problem/formats.hpp"
 #include "exsched/problem/types.hpp"
@@ -285,7 +287,8 @@ namespace exsched::bench_test {
 namespace {
 
 // Every committed suite parses; the default suite holds the team and
-// wide-window families, the team suite m = 2, 3, 4 on every OPTW file.
+// wide-window families, the team suite m = 2, 3, 4 on every OPTW file and
+// the office world with 1, 2 and 3 robots.
 TEST(BenchTeam, CommittedSuitesParseAndListTheTeamJobs) {
   const fs::path dir = exsched::testing::source_path("suites");
   std::size_t n = 0;
@@ -296,20 +299,32 @@ TEST(BenchTeam, CommittedSuitesParseAndListTheTeamJobs) {
   }
   EXPECT_GT(n, 3u);
   const runner::Suite team = runner::read_suite((dir / "team.json").string());
-  for (const auto& src : team.instances) EXPECT_EQ(src.robots, (std::vector<std::size_t>{2, 3, 4}));
+  ASSERT_EQ(team.instances.size(), 3u);
+  for (const auto& src : team.instances)
+    EXPECT_EQ(src.robots, src.is_generator() ? (std::vector<std::size_t>{1, 2, 3}) : (std::vector<std::size_t>{2, 3, 4}))
+        << src.where;
   EXPECT_DOUBLE_EQ(team.instances[0].widen_windows, 0.0);
   EXSCHED_REQUIRE_DATA(data);
   Scratch tmp;
   auto ctx = context(tmp);
   ctx.data_dir = data.string();
   std::set<std::string> m2;
+  std::map<std::size_t, std::size_t> office;  // robots -> jobs
   const auto jobs = runner::expand(team, ctx);
   for (const auto& j : jobs) {
+    if (j.instance->family == "office") {
+      ++office[j.instance->robots];
+      continue;
+    }
     EXPECT_GT(j.instance->robots, 1u);
     if (j.instance->robots == 2) m2.insert(j.instance->id);
   }
   EXPECT_EQ(m2.size(), 39u) << "every OPTW file with two robots";
-  EXPECT_EQ(jobs.size(), 39u * 3 * team.backends.size());
+  EXPECT_EQ(office, (std::map<std::size_t, std::size_t>{{1, 10 * team.backends.size()},
+                                                        {2, 10 * team.backends.size()},
+                                                        {3, 10 * team.backends.size()}}))
+      << "the office world, 10 seeds, with 1, 2 and 3 robots";
+  EXPECT_EQ(jobs.size(), (39u * 3 + 10u * 3) * team.backends.size());
   std::size_t known = 0;
   for (const auto& j : jobs) known += j.instance->known ? 1 : 0;
   EXPECT_EQ(known, 10u * 3 * team.backends.size()) << "known-team.csv: pr01-pr10";
