@@ -33,13 +33,6 @@ if(EXSCHED_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# Git commit for result provenance.
-execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-  OUTPUT_VARIABLE EXSCHED_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT EXSCHED_GIT_COMMIT)
-  set(EXSCHED_GIT_COMMIT "unknown")
-endif()
-
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)

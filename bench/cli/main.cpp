@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "exsched/commit.hpp"  // generated: EXSCHED_GIT_COMMIT
 #include "exsched/harness/solution.hpp"
 #include "exsched/problem/types.hpp"
 #include "exsched/runner/cli.hpp"

@@ -21,6 +21,7 @@ add_library(exsched_runner
 add_library(exsched::runner ALIAS exsched_runner)
 target_include_directories(exsched_runner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(exsched_runner PUBLIC exsched::solvers exsched::problems CLI11::CLI11 PRIVATE exsched_warnings)
-set_source_files_properties(record.cpp PROPERTIES COMPILE_DEFINITIONS
-  "EXSCHED_VERSION=\"${PROJECT_VERSION}\";EXSCHED_GIT_COMMIT=\"${EXSCHED_GIT_COMMIT}\"")
+set_source_files_properties(record.cpp PROPERTIES COMPILE_DEFINITIONS "EXSCHED_VERSION=\"${PROJECT_VERSION}\"")
+add_dependencies(exsched_runner exsched_commit)
+target_include_directories(exsched_runner PRIVATE ${CMAKE_BINARY_DIR}/generated)
 set_source_files_properties(run.cpp PROPERTIES COMPILE_DEFINITIONS "EXSCHED_SOURCE_DIR=\"${CMAKE_SOURCE_DIR}\"")

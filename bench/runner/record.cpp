@@ -10,14 +10,12 @@
 #include <fstream>
 #include <thread>
 
+#include "exsched/commit.hpp"  // generated: EXSCHED_GIT_COMMIT
 #include "exsched/problem/check.hpp"
 #include "exsched/problem/formats.hpp"
 
 #ifndef EXSCHED_VERSION
 #define EXSCHED_VERSION "unknown"
-#endif
-#ifndef EXSCHED_GIT_COMMIT
-#define EXSCHED_GIT_COMMIT "unknown"
 #endif
 
 namespace exsched::runner {

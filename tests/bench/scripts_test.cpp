@@ -113,5 +113,20 @@ TEST(CliMessages, NumberRangesAreShortOneLiners) {
   EXPECT_NE(g.err.find("--gap: must be a number >= 0, got 'nan'"), std::string::npos) << g.err;
 }
 
+TEST(BenchScripts, VersionNamesTheCommitTheBuildWasMadeFrom) {
+  // The commit is read at build time, not when CMake configured the build
+  // folder: results carry it as their provenance (`exsched` in every record).
+  Scratch tmp;
+  const std::string src = exsched::testing::source_path(".").string();
+  const Ran head = run({"/usr/bin/env", "git", "-C", src, "rev-parse", "--short=12", "HEAD"}, tmp.path());
+  if (head.code != 0 || head.out.size() < 12)
+    GTEST_SKIP() << "skipped: the source folder is not a git checkout, the version says 'unknown'";
+  const Ran v = cli({"--version"}, tmp.path());
+  ASSERT_EQ(v.code, 0) << v.err;
+  std::string want = "(";  // "0.1.0 (<commit>)" or "(<commit>+dirty)"
+  want.append(head.out, 0, 12);
+  EXPECT_NE(v.out.find(want), std::string::npos) << v.out << " vs HEAD " << head.out;
+}
+
 }  // namespace
 }  // namespace exsched::bench_test
