@@ -45,7 +45,7 @@ CompletionBound backward_bound(const Instance& in, const Deadline& clock, long l
   const auto n = static_cast<std::size_t>(in.n);
   cb.front_.assign(n, {});
   std::vector<double> best(n, kNone);  // largest settled R per visit
-  std::priority_queue<Back> heap;
+  std::priority_queue<Back> heap = reserved_heap<Back>(label_limit, in.n);
   long long next = 0;
   for (std::size_t w = 0; w < n; ++w) {
     const double L = std::min(in.l[w], in.t_end - in.to_end[w]);
@@ -53,13 +53,14 @@ CompletionBound backward_bound(const Instance& in, const Deadline& clock, long l
   }
   long long pops = 0;
   while (!heap.empty()) {
+    // Every pop counts (also those a settled label makes redundant).
+    if ((++pops & 255) == 0 && clock.expired()) return window_bound(in);
     const Back b = heap.top();
     heap.pop();
     const auto w = static_cast<std::size_t>(b.w);
     if (b.R <= best[w]) continue;  // a settled label has L >= b.L and R >= b.R
     best[w] = b.R;
     cb.front_[w].emplace_back(b.L, b.R);
-    if ((++pops & 255) == 0 && clock.expired()) return window_bound(in);
     for (int v : in.pred[w]) {
       const auto uv = static_cast<std::size_t>(v);
       const double L = std::min(in.l[uv], b.L - in.s(v, b.w));

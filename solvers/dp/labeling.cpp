@@ -45,7 +45,7 @@ class Pass {
   Pass(const Instance& in, const CompletionBound& cb, const Memory& mem, Incumbent& inc, double gap,
        const PassLimits& lim)
       : in_(in), cb_(cb), mem_(mem), inc_(inc), gap_(gap), lim_(lim),
-        words_(mem.words), settled_(static_cast<std::size_t>(in.n)), best_r_(static_cast<std::size_t>(in.n)) {}
+        words_(mem.words), bits_(mem.words), settled_(static_cast<std::size_t>(in.n)), best_r_(static_cast<std::size_t>(in.n)) {}
 
   PassResult run() {
     threshold_ = prune_threshold(inc_, gap_);
@@ -53,8 +53,17 @@ class Pass {
     std::vector<std::uint64_t> none(words_, 0);
     for (int w = 0; w < in_.n; ++w)
       if (!extend(-1, in_.first_arrival[static_cast<std::size_t>(w)], 0.0, 0.0, none.data(), w)) return res_;
-    long long pops = 0;
+    // The clock is read every 4,096 units of work: a pop and the settled
+    // labels its dominance test may scan (pruned and dominated pops count
+    // too), and in extend() every 256 extensions (a pop on a large instance
+    // extends thousands of labels, each tested against the settled ones).
+    std::size_t work = 0, next_check = 4096;
     while (!heap_.empty()) {
+      if (work >= next_check) {
+        next_check = work + 4096;
+        if (lim_.clock->expired()) return stop(PassEnd::time_limit);
+      }
+      ++work;
       const int id = heap_.top().id;
       heap_.pop();
       const Label x = labels_[static_cast<std::size_t>(id)];
@@ -63,6 +72,7 @@ class Pass {
         continue;
       }
       auto& at = settled_[static_cast<std::size_t>(x.visit)];
+      work += at.size() - std::min(at.size(), static_cast<std::size_t>(x.seen));
       if (dominated(x, bits(id), x.visit, static_cast<std::size_t>(x.seen))) {
         ++res_.dominated;
         continue;
@@ -72,10 +82,9 @@ class Pass {
       best.push_back(best.empty() ? x.r : std::max(best.back(), x.r));
       if (lim_.node_limit >= 0 && *lim_.nodes >= lim_.node_limit) return stop(PassEnd::node_limit);
       ++*lim_.nodes;
-      if ((++pops & 255) == 0 && lim_.clock->expired()) return stop(PassEnd::time_limit);
       const auto v = static_cast<std::size_t>(x.visit);
       if (x.t + in_.to_end[v] - in_.duration[v] <= in_.t_end + kEps) complete(id);
-      parent_bits_.assign(bits(id), bits(id) + words_);  // (extend may move bits_)
+      parent_bits_.assign(bits(id), bits(id) + words_);  // (a copy: extend appends to bits_)
       for (int w : in_.succ[v])
         if (!extend(id, x.t + in_.s(x.visit, w) - in_.duration[v], x.r, x.capused, parent_bits_.data(), w))
           return res_;
@@ -85,7 +94,7 @@ class Pass {
   }
 
  private:
-  const std::uint64_t* bits(int id) const { return bits_.data() + static_cast<std::size_t>(id) * words_; }
+  const std::uint64_t* bits(int id) const { return bits_.at(static_cast<std::size_t>(id)); }
 
   PassResult& stop(PassEnd e) {
     res_.end = e;
@@ -111,6 +120,10 @@ class Pass {
   // Extends a partial route (label `parent`, or the start) whose robot
   // arrives at w's near end at `arrive`. False when the label budget ran out.
   bool extend(int parent, double arrive, double r, double capused, const std::uint64_t* pb, int w) {
+    if ((++extensions_ & 255) == 0 && lim_.clock->expired()) {
+      res_.end = PassEnd::time_limit;
+      return false;
+    }
     const auto uw = static_cast<std::size_t>(w);
     const int res = in_.resource[uw];
     if ((pb[static_cast<std::size_t>(res) / 64] >> (res % 64)) & 1u) return true;  // remembered: no repeat
@@ -139,7 +152,7 @@ class Pass {
     }
     const int id = static_cast<int>(labels_.size());
     labels_.push_back(x);
-    bits_.insert(bits_.end(), nb.begin(), nb.end());
+    bits_.push(nb.data());
     heap_.push({x.t, x.r, id});
     ++res_.created;
     res_.peak = static_cast<long long>(labels_.size());
@@ -191,14 +204,15 @@ class Pass {
   PassLimits lim_;
   std::size_t words_;
   double threshold_ = kNone;
-  std::vector<Label> labels_;
-  std::vector<std::uint64_t> bits_;
+  Chunked<Label> labels_;
+  Chunked<std::uint64_t> bits_;  // words_ per label
   std::vector<std::vector<int>> settled_;  // per visit: settled labels, in time order
   std::vector<std::vector<double>> best_r_;  // per visit: prefix maxima of the settled labels' rewards
-  std::priority_queue<Item> heap_;
+  std::priority_queue<Item> heap_ = reserved_heap<Item>(lim_.label_limit, in_.n);
   std::vector<std::uint64_t> parent_bits_, scratch_;
   ElementaryCheck elementary_;
   PassResult res_;
+  std::size_t extensions_ = 0;  // extend() calls, for its looks at the clock
 };
 
 }  // namespace

@@ -7,8 +7,12 @@
 // Nothing here assumes the triangle inequality: effective windows, the
 // completion bound and the dominance rule hold for any travel matrix and for
 // shortcut traversals (a duration below the travel between the two ends).
+#include <algorithm>
 #include <cstdint>
 #include <limits>
+#include <functional>
+#include <memory>
+#include <queue>
 #include <vector>
 
 #include "exsched/problem/problem.hpp"
@@ -168,6 +172,43 @@ class ElementaryCheck {
 /// nearest visits (by the steps between them, either way; 0: none), and the
 /// resources on cycles of zero-time steps are critical.
 Memory initial_memory(const Instance& in, int ng_size);
+
+/// Records of `width` values each (labels, their bit sets), in chunks of
+/// 4,096 records: appending never moves what is stored. A vector's growth
+/// copies everything at once into fresh pages, between two looks at the
+/// clock (at a million labels of 2,000 visits, most of a second here).
+template <class T>
+class Chunked {
+ public:
+  explicit Chunked(std::size_t width = 1) : width_(width) {}
+  void push(const T* record) {
+    if (size_ % kPerChunk == 0) chunks_.emplace_back(new T[kPerChunk * width_]);
+    std::copy(record, record + width_, chunks_.back().get() + (size_ % kPerChunk) * width_);
+    ++size_;
+  }
+  void push_back(const T& x) { push(&x); }  // width 1
+  const T* at(std::size_t i) const { return chunks_[i / kPerChunk].get() + (i % kPerChunk) * width_; }
+  const T& operator[](std::size_t i) const { return *at(i); }
+  std::size_t size() const { return size_; }
+
+ private:
+  static constexpr std::size_t kPerChunk = 4096;
+  std::size_t width_;
+  std::size_t size_ = 0;
+  std::vector<std::unique_ptr<T[]>> chunks_;
+};
+
+/// A max-heap with storage reserved up front (address space only) for
+/// min(limit, 64 n^2, 4M) entries, n visits: its pages are touched as it
+/// grows, between looks at the clock, instead of all at once when a full
+/// vector grows (small instances reserve little).
+template <class T>
+std::priority_queue<T> reserved_heap(long long limit, int n) {
+  std::vector<T> v;
+  const long long cap = std::min<long long>(64LL * n * n, 4000000);
+  v.reserve(static_cast<std::size_t>(std::clamp<long long>(limit, 0, cap)));
+  return std::priority_queue<T>(std::less<T>(), std::move(v));
+}
 
 enum class PassEnd { done, time_limit, label_limit, node_limit };
 

@@ -46,7 +46,7 @@ class TdPass {
  public:
   TdPass(const Instance& in, const CompletionBound& cb, const Memory& mem, Incumbent& inc, double gap,
          const PassLimits& lim)
-      : in_(in), cb_(cb), mem_(mem), inc_(inc), gap_(gap), lim_(lim), words_(mem.words),
+      : in_(in), cb_(cb), mem_(mem), inc_(inc), gap_(gap), lim_(lim), words_(mem.words), bits_(mem.words),
         settled_(static_cast<std::size_t>(in.n)), best_top_(static_cast<std::size_t>(in.n)) {}
 
   PassResult run() {
@@ -55,8 +55,17 @@ class TdPass {
     std::vector<std::uint64_t> none(words_, 0);
     for (int w = 0; w < in_.n; ++w)
       if (!extend(-1, 0.0, none.data(), w)) return res_;
-    long long pops = 0;
+    // The clock is read every 4,096 units of work: a pop and the settled
+    // labels its dominance test may scan (pruned and dominated pops count
+    // too), and in extend() every 256 extensions (a pop on a large instance
+    // extends thousands of labels, each tested against the settled ones).
+    std::size_t work = 0, next_check = 4096;
     while (!heap_.empty()) {
+      if (work >= next_check) {
+        next_check = work + 4096;
+        if (lim_.clock->expired()) return stop(PassEnd::time_limit);
+      }
+      ++work;
       const int id = heap_.top().id;
       heap_.pop();
       const TLabel x = labels_[static_cast<std::size_t>(id)];
@@ -65,6 +74,7 @@ class TdPass {
         continue;
       }
       auto& at = settled_[static_cast<std::size_t>(x.visit)];
+      work += at.size() - std::min(at.size(), static_cast<std::size_t>(x.seen));
       if (dominated(pts(x), x.npts, bits(id), x.visit, static_cast<std::size_t>(x.seen))) {
         ++res_.dominated;
         continue;
@@ -74,7 +84,6 @@ class TdPass {
       best.push_back(best.empty() ? x.top : std::max(best.back(), x.top));
       if (lim_.node_limit >= 0 && *lim_.nodes >= lim_.node_limit) return stop(PassEnd::node_limit);
       ++*lim_.nodes;
-      if ((++pops & 255) == 0 && lim_.clock->expired()) return stop(PassEnd::time_limit);
       complete(id);
       parent_bits_.assign(bits(id), bits(id) + words_);
       for (int w : in_.succ[static_cast<std::size_t>(x.visit)])
@@ -85,7 +94,7 @@ class TdPass {
   }
 
  private:
-  const std::uint64_t* bits(int id) const { return bits_.data() + static_cast<std::size_t>(id) * words_; }
+  const std::uint64_t* bits(int id) const { return bits_.at(static_cast<std::size_t>(id)); }
   const pwl::Pt* pts(const TLabel& x) const { return pool_.data() + x.off; }
 
   PassResult& stop(PassEnd e) {
@@ -127,6 +136,10 @@ class TdPass {
 
   // Extends label `parent` (or the start, -1) to w. False when the budget ran out.
   bool extend(int parent, double capused, const std::uint64_t* pb, int w) {
+    if ((++extensions_ & 255) == 0 && lim_.clock->expired()) {
+      res_.end = PassEnd::time_limit;
+      return false;
+    }
     const auto uw = static_cast<std::size_t>(w);
     const int res = in_.resource[uw];
     if ((pb[static_cast<std::size_t>(res) / 64] >> (res % 64)) & 1u) return true;
@@ -166,7 +179,7 @@ class TdPass {
     const TLabel x{f[0].t, f[n - 1].v, cap, pot, w, parent, static_cast<int>(settled_[uw].size()), off, n};
     const int id = static_cast<int>(labels_.size());
     labels_.push_back(x);
-    bits_.insert(bits_.end(), nb.begin(), nb.end());
+    bits_.push(nb.data());
     heap_.push({x.t0, x.top, id});
     ++res_.created;
     res_.peak = static_cast<long long>(labels_.size());
@@ -223,15 +236,16 @@ class TdPass {
   PassLimits lim_;
   std::size_t words_;
   double threshold_ = kNone;
-  std::vector<TLabel> labels_;
+  Chunked<TLabel> labels_;
   std::vector<pwl::Pt> pool_, parent_pts_;
-  std::vector<std::uint64_t> bits_;
+  Chunked<std::uint64_t> bits_;  // words_ per label
   std::vector<std::vector<int>> settled_;
   std::vector<std::vector<double>> best_top_;  // per visit: prefix maxima of the settled labels' tops
-  std::priority_queue<Item> heap_;
+  std::priority_queue<Item> heap_ = reserved_heap<Item>(lim_.label_limit, in_.n);
   std::vector<std::uint64_t> parent_bits_, scratch_;
   ElementaryCheck elementary_;
   PassResult res_;
+  std::size_t extensions_ = 0;  // extend() calls, for its looks at the clock
 };
 
 }  // namespace

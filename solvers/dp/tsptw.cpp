@@ -36,10 +36,13 @@ class Search {
         ub_(incumbent), lim_(lim) {
     const Robot& r = p.robots[0];
     start_ = idx(r.start), end_ = idx(r.end), t_begin_ = r.t_begin, t_end_ = r.t_end;
-    shortest_paths();
+    // The setup is O(sites^3 + n^2): it watches the clock too (the limit
+    // counts from the call, and sites can number thousands).
+    if (!shortest_paths()) return;
     min_in_.assign(static_cast<std::size_t>(n_), kInf);
     min_end_ = kInf;
     for (int j = 0; j < n_; ++j) {
+      if ((j & 31) == 0 && expired()) return;
       double m = tt(start_, from(j));
       for (int i = 0; i < n_; ++i)
         if (i != j) m = std::min(m, tt(to(i), from(j)));
@@ -50,6 +53,11 @@ class Search {
 
   TsptwResult run() {
     TsptwResult res;
+    if (interrupted_) {  // the setup ran out of time: no label yet, travel >= 0 is the bound
+      res.status = Status::time_limit;
+      res.message = "the time limit ran out in the setup (shortest paths between the sites)";
+      return finish(res);
+    }
     Label root;
     root.t = t_begin_;
     for (double m : min_in_) root.rest += m;
@@ -122,16 +130,25 @@ class Search {
 
   // Shortest travel between sites (Floyd-Warshall): a lower bound on the
   // travel of any way from one site to another through visits.
-  void shortest_paths() {
+  // False when the clock ran out (checked once per pivot site, O(sites^2) apart).
+  bool shortest_paths() {
     sites_ = p_.sites.size();
     sp_.assign(sites_ * sites_, 0.0);
     for (std::size_t a = 0; a < sites_; ++a)
       for (std::size_t b = 0; b < sites_; ++b) sp_[a * sites_ + b] = tt(a, b);
-    for (std::size_t k = 0; k < sites_; ++k)
+    for (std::size_t k = 0; k < sites_; ++k) {
+      if (expired()) return false;
       for (std::size_t a = 0; a < sites_; ++a) {
         const double ak = sp_[a * sites_ + k];
         for (std::size_t b = 0; b < sites_; ++b) sp_[a * sites_ + b] = std::min(sp_[a * sites_ + b], ak + sp_[k * sites_ + b]);
       }
+    }
+    return true;
+  }
+
+  bool expired() {
+    if (lim_.clock && lim_.clock->expired()) interrupted_ = true;
+    return interrupted_;
   }
 
   static bool has(const std::uint64_t* set, int j) { return (set[ux(j) / 64] >> (ux(j) % 64)) & 1U; }
@@ -228,6 +245,7 @@ class Search {
   std::vector<std::uint64_t> next_sets_, scratch_;
   std::unordered_map<std::uint64_t, std::vector<int>> buckets_;
   long long created_ = 0, dominated_ = 0, eliminated_ = 0, pruned_ = 0, extensions_ = 0, peak_ = 1;
+  bool interrupted_ = false;  // the setup stopped at the deadline
 };
 
 }  // namespace
