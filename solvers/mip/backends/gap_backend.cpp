@@ -325,8 +325,19 @@ Result MipGapSolver::do_solve(const Problem& p, const SolveOptions& opt, const M
     // (Only when someone reads it: formatting the line costs about 1% of an office gap.)
     if (opt.log_level >= LogLevel::info)
       bnb.progress = [&](const std::string& line) { log(opt.log_level, LogLevel::info, name() + " " + line); };
-    auto subtour = model.make_subtour_separator();
-    auto clique = model.make_clique_separator();
+    // The clique and path separators' setups grow with visits^2 and more:
+    // they watch the clock as the model's building does, and the tree is
+    // not searched when it ran out (the start is the answer then).
+    const mip::BuildStop stop = [&clock] { return clock.expired(); };
+    std::unique_ptr<mip::CutSeparator> subtour, clique, path;
+    bool separators_ready = true;
+    try {
+      subtour = model.make_subtour_separator();
+      clique = model.make_clique_separator(stop);
+      if (o.cuts && path_cuts) path = model.make_path_separator(o.path_cut_arcs, stop);
+    } catch (const mip::BuildInterrupted&) {
+      separators_ready = false;
+    }
     std::unique_ptr<mip::PrimalHeuristic> tree_heuristic;
     if (auto polisher = o.polish == "none" ? nullptr : collaborators_.make_heuristic(o.polish))
       tree_heuristic =
@@ -338,13 +349,17 @@ Result MipGapSolver::do_solve(const Problem& p, const SolveOptions& opt, const M
     // integral points (exactness when visits of zero duration share a site).
     seps.push_back(subtour.get());
     if (o.cuts) seps.push_back(clique.get());
-    std::unique_ptr<mip::CutSeparator> path;
-    if (o.cuts && path_cuts) {
-      path = model.make_path_separator(o.path_cut_arcs);
-      seps.push_back(path.get());
-    }
+    if (path) seps.push_back(path.get());
     bnb.time_limit_s = clock.remaining_s();  // the separators' setup above counts
-    out = mip::branch_and_bound(model.mip(), bnb, seps, tree_heuristic.get(), start, &bs);
+    if (separators_ready) {
+      out = mip::branch_and_bound(model.mip(), bnb, seps, tree_heuristic.get(), start, &bs);
+    } else {
+      out.status = mip::MipStatus::time_limit;
+      out.bound = model.mip().lp.box_bound();
+      out.message = "the time limit ran out while the cut separators were being set up (" +
+                    std::to_string(clock.elapsed_s()) + " s); the tree search was not started";
+      if (start) out.has_solution = true, out.x = *start, out.objective = model.mip().lp.objective(*start);
+    }
     // The search's counters under their own names (docs/mip.md lists them).
     using Counter = std::int64_t mip::BnbStats::*;
     static constexpr std::pair<const char*, Counter> kCounters[] = {

@@ -33,7 +33,7 @@ std::vector<double> earliest_after(const GapModel& g, int from) {
 
 class CliqueSeparator final : public CutSeparator {
  public:
-  explicit CliqueSeparator(const GapModel& g) : g_(g), robots_(g.num_robots()) {
+  CliqueSeparator(const GapModel& g, const BuildStop& stop) : g_(g), robots_(g.num_robots()) {
     const auto& nodes = g.nodes();
     const int k = static_cast<int>(nodes.size());
     conflict_.assign(static_cast<std::size_t>(k), std::vector<char>(static_cast<std::size_t>(k), 0));
@@ -50,7 +50,8 @@ class CliqueSeparator final : public CutSeparator {
       if (reach[iu].empty()) reach[iu] = earliest_after(g, i);
       return reach[iu][ju] < kInf;
     };
-    for (int i = 0; i < k; ++i)
+    for (int i = 0; i < k; ++i) {
+      if (stop && stop()) throw BuildInterrupted();
       for (int j = i + 1; j < k; ++j) {
         const int gi = g.problem().visit(nodes[static_cast<std::size_t>(i)].visit).mutex;
         const int gj = g.problem().visit(nodes[static_cast<std::size_t>(j)].visit).mutex;
@@ -59,6 +60,7 @@ class CliqueSeparator final : public CutSeparator {
         const char c = same_group ? 2 : !(follows(i, j) || follows(j, i)) ? 1 : 0;
         conflict_[static_cast<std::size_t>(i)][static_cast<std::size_t>(j)] = conflict_[static_cast<std::size_t>(j)][static_cast<std::size_t>(i)] = c;
       }
+    }
   }
   std::string name() const override { return "clique"; }
 
@@ -110,8 +112,8 @@ class CliqueSeparator final : public CutSeparator {
 
 }  // namespace
 
-std::unique_ptr<CutSeparator> GapModel::make_clique_separator() const {
-  return std::make_unique<CliqueSeparator>(*this);
+std::unique_ptr<CutSeparator> GapModel::make_clique_separator(const BuildStop& stop) const {
+  return std::make_unique<CliqueSeparator>(*this, stop);
 }
 
 }  // namespace exsched::mip

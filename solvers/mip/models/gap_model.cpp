@@ -81,12 +81,13 @@ GapModel::GapModel(const Problem& caller, GapFormulation f, bool names, double w
   compute_windows();
   const int k = static_cast<int>(nodes_.size());
   sep_stride_ = static_cast<std::size_t>(k) + 1;
-  sep_.assign(sep_stride_ * sep_stride_, 0.0);
+  // Row by row into reserved storage (row a + 1, column b; 0 on the
+  // diagonal): zero-filling it first would touch every page between two
+  // looks at the clock.
+  sep_.clear();
+  sep_.reserve(sep_stride_ * sep_stride_);
   for (int a = kStart; a < k; ++a, tick(static_cast<std::uint64_t>(k)))
-    for (int b = 0; b <= k; ++b) {
-      if (a == b) continue;
-      sep_[static_cast<std::size_t>(a + 1) * sep_stride_ + static_cast<std::size_t>(b)] = compute_separation(a, b == k ? kEnd : b);
-    }
+    for (int b = 0; b <= k; ++b) sep_.push_back(a == b ? 0.0 : compute_separation(a, b == k ? kEnd : b));
   triangle_ = separations_obey_triangle();
   // Whether some window is narrower than the interval allows.
   bool windows = false;

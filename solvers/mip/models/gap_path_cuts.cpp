@@ -40,7 +40,7 @@ using detail::next_start;
 // cut is implied by a shorter one, so the search extends feasible paths only.
 class PathSeparator final : public CutSeparator {
  public:
-  PathSeparator(const GapModel& g, int max_arcs) : g_(g), max_arcs_(max_arcs) {
+  PathSeparator(const GapModel& g, int max_arcs, const BuildStop& stop) : g_(g), max_arcs_(max_arcs) {
     const auto& nodes = g.nodes();
     const auto& arcs = g.arcs();
     const int k = static_cast<int>(nodes.size());
@@ -50,6 +50,7 @@ class PathSeparator final : public CutSeparator {
     std::vector<double> tj(arcs.size());
     std::vector<int> in;  // j's in-arcs from visits
     for (int j = 0; j < k; ++j) {
+      if (stop && stop()) throw BuildInterrupted();
       const GapModel::Node& nj = nodes[static_cast<std::size_t>(j)];
       // The arcs from the start are left out: the start is no visit to
       // conflict with (e_j already allows for it).
@@ -200,8 +201,8 @@ class PathSeparator final : public CutSeparator {
 
 }  // namespace
 
-std::unique_ptr<CutSeparator> GapModel::make_path_separator(int max_arcs) const {
-  return std::make_unique<PathSeparator>(*this, max_arcs);
+std::unique_ptr<CutSeparator> GapModel::make_path_separator(int max_arcs, const BuildStop& stop) const {
+  return std::make_unique<PathSeparator>(*this, max_arcs, stop);
 }
 
 }  // namespace exsched::mip

@@ -8,6 +8,15 @@
 // times over it (15 to 20 s at 0.5 s on a 150-visit time-flow model). The
 // Clp handler stops a simplex run after the iteration in which the deadline
 // passes; the Cbc handler stops the search at its next event.
+//
+// What comes before the first event (CBC's copy of the model, Clp's
+// presolve, the first factorisation) calls no handler and cannot be
+// interrupted. From our column copy to the first event took 7 to 8.5 times
+// as long as making the column copy (timed on the office and OPTW time-flow
+// models, 3,753 to 51,554 rows), so that copy is timed and CBC is started
+// only when at least kSetupPerCopy times its duration is left; otherwise the
+// result is time_limit without a solution (the caller keeps the primal
+// start) and a message that says CBC was not started.
 #include <CbcEventHandler.hpp>
 #include <CbcModel.hpp>
 #include <CbcSolver.hpp>
@@ -20,6 +29,7 @@
 #include <cfloat>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <string>
 #include <vector>
@@ -85,6 +95,10 @@ class CbcDeadline final : public CbcEventHandler {
   Watch* watch_;
 };
 
+constexpr double kSetupPerCopy = 9.0;
+
+double seconds(SteadyClock::duration d) { return std::chrono::duration<double>(d).count(); }
+
 // CbcMain1 calls its callback at fixed points without checking it for null.
 int no_callback(CbcModel*, int) { return 0; }
 
@@ -131,6 +145,21 @@ MipResult cbc_solve_mip(const MipModel& model, const ReferenceOptions& options) 
   }
   const int rows = static_cast<int>(rlb.size());
 
+  if (std::isfinite(options.time_limit_s)) {
+    const auto copied = SteadyClock::now();
+    const double setup = kSetupPerCopy * seconds(copied - t0), left = seconds(watch.end - copied);
+    if (left < setup) {
+      r.status = MipStatus::time_limit;
+      r.bound = model.lp.box_bound();
+      char buf[240];
+      std::snprintf(buf, sizeof buf,
+                    "CBC was not started: %.3f s were left, less than the %.3f s estimated for its setup, which "
+                    "cannot be interrupted (%g times the time the model's column copy took)",
+                    std::max(left, 0.0), setup, kSetupPerCopy);
+      r.message = buf;
+      return r;
+    }
+  }
   OsiClpSolverInterface solver;
   solver.messageHandler()->setLogLevel(0);
   solver.getModelPtr()->messageHandler()->setLogLevel(0);

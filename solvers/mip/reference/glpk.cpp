@@ -1,5 +1,17 @@
 // GLPK on our models: the LP relaxation through glp_simplex (the LP tests'
 // reference) and the MIP through glp_intopt (the `glpk` backend).
+//
+// Time limits: GLPK's tm_lim counts from inside each call, after GLPK has
+// set up its own copy of the problem, and a call returns some time after
+// it (on pr10's time-flow model, 51,554 rows, glp_simplex given 1,101 ms
+// returned after 1,284 ms). Loading the model into GLPK took 2.4 to 4.3
+// times as long as building its triplets (office and OPTW time-flow models,
+// 3,753 to 51,554 rows), and each overshoot was below the load's duration.
+// So the triplets are timed and GLPK is not started when less than
+// kSetupPerTriplets times that is left; the load is timed, and glp_simplex
+// and glp_intopt each get the time left less the load's duration (and are
+// not started when nothing is left). Not started: status time_limit, no
+// solution (the caller keeps the primal start), a message saying so.
 #include <glpk.h>
 
 #include <algorithm>
@@ -7,6 +19,9 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <string>
+#include <cstdio>
+#include <vector>
 
 #include "exsched/mip/reference.hpp"
 
@@ -28,7 +43,27 @@ int bound_type(double lb, double ub) {
 }
 double fin(double v) { return std::isfinite(v) ? v : 0.0; }
 
-Prob load(const LpModel& lp) {
+constexpr double kSetupPerTriplets = 8.0;
+
+// The model as GLPK's triplets (1-based, entry 0 unused), built before any
+// GLPK call so that its duration can be measured first.
+struct Triplets {
+  std::vector<int> ia{0}, ja{0};
+  std::vector<double> ar{0.0};
+};
+
+Triplets triplets(const LpModel& lp) {
+  Triplets t;
+  for (int i = 0; i < lp.num_rows(); ++i)
+    for (const Entry& e : lp.row(i)) {
+      t.ia.push_back(i + 1);
+      t.ja.push_back(e.index + 1);
+      t.ar.push_back(e.value);
+    }
+  return t;
+}
+
+Prob load(const LpModel& lp, Triplets t) {
   glp_term_out(GLP_OFF);
   Prob p(glp_create_prob());
   glp_set_obj_dir(p.get(), GLP_MIN);
@@ -40,19 +75,12 @@ Prob load(const LpModel& lp) {
     glp_set_col_bnds(p.get(), j + 1, bound_type(lp.col_lb(j), lp.col_ub(j)), fin(lp.col_lb(j)), fin(lp.col_ub(j)));
     glp_set_obj_coef(p.get(), j + 1, lp.cost(j));
   }
-  std::vector<int> ia{0}, ja{0};
-  std::vector<double> ar{0.0};
-  for (int i = 0; i < m; ++i) {
+  for (int i = 0; i < m; ++i)
     glp_set_row_bnds(p.get(), i + 1, bound_type(lp.row_lb(i), lp.row_ub(i)), fin(lp.row_lb(i)), fin(lp.row_ub(i)));
-    for (const Entry& e : lp.row(i)) {
-      ia.push_back(i + 1);
-      ja.push_back(e.index + 1);
-      ar.push_back(e.value);
-    }
-  }
-  glp_load_matrix(p.get(), static_cast<int>(ia.size()) - 1, ia.data(), ja.data(), ar.data());
+  glp_load_matrix(p.get(), static_cast<int>(t.ia.size()) - 1, t.ia.data(), t.ja.data(), t.ar.data());
   return p;
 }
+Prob load(const LpModel& lp) { return load(lp, triplets(lp)); }
 
 struct Callback {
   const std::vector<double>* start = nullptr;
@@ -126,9 +154,32 @@ MipResult glpk_solve_lp(const LpModel& lp) {
 MipResult glpk_solve_mip(const MipModel& model, const ReferenceOptions& options) {
   MipResult r;
   const auto t0 = std::chrono::steady_clock::now();
-  Prob p = load(model.lp);
+  auto since = [](std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+  };
+  const bool limited = std::isfinite(options.time_limit_s);
+  auto not_started = [&](const std::string& what, double bound, double left, double needed) {
+    r.status = MipStatus::time_limit;
+    r.bound = bound;
+    char buf[160];
+    std::snprintf(buf, sizeof buf, " was not started: %.3f s were left, less than the %.3f s estimated for GLPK's setup",
+                  std::max(left, 0.0), needed);
+    r.message = what + buf;
+    return r;
+  };
+  Triplets trip = triplets(model.lp);
+  if (const double needed = kSetupPerTriplets * since(t0), left = options.time_limit_s - since(t0);
+      limited && left < needed)
+    return not_started("GLPK", model.lp.box_bound(), left, needed);
+  const auto load_start = std::chrono::steady_clock::now();
+  Prob p = load(model.lp, std::move(trip));
   for (int j = 0; j < model.lp.num_cols(); ++j)
     if (model.integer[static_cast<std::size_t>(j)]) glp_set_col_kind(p.get(), j + 1, GLP_IV);
+  // GLPK's setup and wind-down outside its own clock, estimated by the load.
+  const double overhead_s = since(load_start);
+  auto left_s = [&] { return options.time_limit_s - since(t0) - overhead_s; };
+  if (limited && left_s() <= 0.0)
+    return not_started("GLPK's simplex", model.lp.box_bound(), left_s() + overhead_s, overhead_s);
   Callback cb;
   cb.n = model.lp.num_cols();
   cb.node_limit = options.node_limit;
@@ -138,11 +189,8 @@ MipResult glpk_solve_mip(const MipModel& model, const ReferenceOptions& options)
   glp_smcp lp_parm;
   glp_init_smcp(&lp_parm);
   lp_parm.msg_lev = GLP_MSG_OFF;
-  auto left_ms = [&] {
-    const double used = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    return static_cast<int>(std::clamp((options.time_limit_s - used) * 1000.0, 1.0, 2e9));
-  };
-  if (std::isfinite(options.time_limit_s)) {
+  auto left_ms = [&] { return static_cast<int>(std::clamp(left_s() * 1000.0, 1.0, 2e9)); };
+  if (limited) {
     cb.deadline = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                            std::chrono::duration<double>(std::max(options.time_limit_s, 0.0)));
     lp_parm.tm_lim = left_ms();
@@ -167,12 +215,14 @@ MipResult glpk_solve_mip(const MipModel& model, const ReferenceOptions& options)
   }
   // The relaxation's optimum bounds the MIP until the tree gives a better one.
   const double root_bound = glp_get_obj_val(p.get());
+  if (limited && left_s() <= 0.0)
+    return not_started("GLPK's branch-and-cut (after its relaxation)", root_bound, left_s() + overhead_s, overhead_s);
   glp_iocp parm;
   glp_init_iocp(&parm);
   parm.msg_lev = GLP_MSG_OFF;
   parm.presolve = GLP_OFF;
   parm.mip_gap = options.relative_gap;
-  if (std::isfinite(options.time_limit_s)) parm.tm_lim = left_ms();
+  if (limited) parm.tm_lim = left_ms();
   parm.cb_func = callback;
   parm.cb_info = &cb;
   const int ret = glp_intopt(p.get(), &parm);

@@ -133,12 +133,16 @@ class GapModel {
   /// joined with pairs of visits that no route can both contain. With m
   /// robots each route holds at most one visit of such a clique, so the cut
   /// is sum_{i in C} y_i <= m (<= 1 when every pair shares a mutex group).
-  std::unique_ptr<CutSeparator> make_clique_separator() const;
+  /// Its setup is O(visits^2) (more without the triangle inequality): it
+  /// asks `stop` once per visit and throws BuildInterrupted when it says so.
+  std::unique_ptr<CutSeparator> make_clique_separator(const BuildStop& stop = {}) const;
   /// Infeasible two-arc path cuts x_jk + sum_{i in I} x_ij <= y_j (and the
   /// mirror for an in-arc): I are the i for which i -> j -> k misses k's window.
   /// With max_arcs >= 3 also minimal infeasible paths P of 3..max_arcs arcs:
   /// x(P) <= y(inner visits of P).
-  std::unique_ptr<CutSeparator> make_path_separator(int max_arcs = 2) const;
+  /// Its setup looks at every in-arc and out-arc pair of a visit: it asks
+  /// `stop` once per visit and throws BuildInterrupted when it says so.
+  std::unique_ptr<CutSeparator> make_path_separator(int max_arcs = 2, const BuildStop& stop = {}) const;
   /// Greedy routes (one per robot, in turn) along the largest LP arc values,
   /// repaired for time windows; then cheapest insertion into any route.
   std::unique_ptr<PrimalHeuristic> make_rounding_heuristic() const;
