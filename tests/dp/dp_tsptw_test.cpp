@@ -158,6 +158,24 @@ TEST(DpTsptw, ANodeLimitGivesABoundAtMostTheOptimum) {
   EXPECT_GE(limited, 10);
 }
 
+// The TSPTW search's setup (shortest paths between the sites, O(sites^3))
+// watches the clock: with a limit spent before it starts, even an instance
+// solved in a few extensions ends with time_limit, not optimal.
+TEST(DpTsptw, ALimitSpentBeforeTheSetupEndsWithTimeLimit) {
+  int tried = 0;
+  for (std::uint64_t seed = 1; seed <= 30 && tried < 5; ++seed) {
+    const Problem p = random_tsptw(seed * 7 + 1, 7, 25);
+    if (!each_visit_fits_alone(p) || brute_force_travel(p) == kNoRoute) continue;
+    ++tried;
+    SCOPED_TRACE(p.name);
+    ASSERT_EQ(testing::run_dp(p).status, Status::optimal);
+    const Result r = testing::run_dp(p, {}, 1e-9);
+    EXPECT_EQ(r.status, Status::time_limit) << r.message;
+    EXPECT_EQ(r.stats.at("labels_created"), 0.0);
+  }
+  EXPECT_EQ(tried, 5);
+}
+
 TEST(DpTsptw, TheBackendSolvesATsptwFileWholeThroughThePipeline) {
   const Problem p = read_problem(exsched::testing::source_path("tests/data/good/tiny.tsptw").string());
   const double oracle = brute_force_travel(p);

@@ -5,11 +5,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <string>
 #include <vector>
 
 #include "exsched/mip/gap_model.hpp"
+#include "exsched/mip/reference.hpp"
 #include "exsched/problem/generators.hpp"
 #include "gap_backends_support.hpp"
 #include "test_support.hpp"
@@ -172,6 +174,49 @@ TEST(GapBackends, TimeLimitedRunKeepsValidIncumbentAndBound) {
     ASSERT_TRUE(r.bound.has_value());
     EXPECT_GE(*r.bound, optimum - 1e-6);
   }
+}
+
+// The clique and path separators' setups ask the same stop function as the
+// model's building and end with BuildInterrupted when told to.
+TEST(GapBackends, SeparatorSetupsStopWhenAsked) {
+  GapShape g;
+  g.visits = 30;
+  const Problem p = random_gap(777, g);
+  const GapModel model(p, GapFormulation::time_flow, false);
+  int asked = 0;
+  EXPECT_THROW(model.make_clique_separator([&] { return ++asked >= 2; }), BuildInterrupted);
+  EXPECT_EQ(asked, 2);
+  asked = 0;
+  EXPECT_THROW(model.make_path_separator(2, [&] { return ++asked >= 2; }), BuildInterrupted);
+  EXPECT_EQ(asked, 2);
+  EXPECT_NE(model.make_clique_separator([] { return false; }), nullptr);
+  EXPECT_NE(model.make_path_separator(2, [] { return false; }), nullptr);
+}
+
+// CBC's and GLPK's setups cannot be interrupted: with no time left they are
+// not started, and say so (time_limit, no solution of their own, the box
+// bound; the backend then keeps its primal start).
+TEST(GapBackends, ReferenceSolversAreNotStartedWithoutTimeForTheirSetup) {
+  GapShape g;
+  g.visits = 20;
+  const Problem p = random_gap(99, g);
+  const GapModel model(p, GapFormulation::time_flow, false);
+  ReferenceOptions ro;
+  ro.time_limit_s = 0.0;
+  for (const bool use_cbc : {true, false}) {
+    SCOPED_TRACE(use_cbc ? "cbc" : "glpk");
+    const MipResult r = use_cbc ? cbc_solve_mip(model.mip(), ro) : glpk_solve_mip(model.mip(), ro);
+    EXPECT_EQ(r.status, MipStatus::time_limit);
+    EXPECT_FALSE(r.has_solution);
+    EXPECT_NE(r.message.find("not started"), std::string::npos) << r.message;
+    EXPECT_EQ(r.bound, model.mip().lp.box_bound());
+  }
+  // With time, both solve this small gap (the same optimum).
+  ro.time_limit_s = 60.0;
+  const MipResult c = cbc_solve_mip(model.mip(), ro), k = glpk_solve_mip(model.mip(), ro);
+  ASSERT_EQ(c.status, MipStatus::optimal) << c.message;
+  ASSERT_EQ(k.status, MipStatus::optimal) << k.message;
+  EXPECT_NEAR(c.objective, k.objective, 1e-6 * std::max(1.0, std::abs(c.objective)));
 }
 
 // The model's building asks its stop function and ends with
