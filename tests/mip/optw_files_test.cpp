@@ -30,7 +30,7 @@ struct Known {
 // c101 takes seconds in Release and minutes under AddressSanitizer, so
 // the sanitizer build proves r101 only. c105 is proven with the time-flow
 // formulation (about 9 s in Release; big-M does not prove it in 60 s).
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(EXSCHED_TEST_SANITIZED)
 constexpr bool kSanitized = true;
 #else
 constexpr bool kSanitized = false;

@@ -12,7 +12,15 @@ namespace exsched::testing {
 /// runs every case there too, but compares with the slower backends on a
 /// sample (kSanitizerSample: one case in that many), so that the suite stays
 /// within its CI budget; the Release build compares on every case.
+/// gcc says so with __SANITIZE_ADDRESS__, clang with __has_feature.
 #if defined(__SANITIZE_ADDRESS__)
+#define EXSCHED_TEST_SANITIZED 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define EXSCHED_TEST_SANITIZED 1
+#endif
+#endif
+#if defined(EXSCHED_TEST_SANITIZED)
 inline constexpr bool kSanitizerBuild = true;
 inline constexpr int kSanitizerSample = 4;
 #else

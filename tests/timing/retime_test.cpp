@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "test_support.hpp"
+
 #include <random>
 
 #include "exsched/problem/check.hpp"
@@ -19,7 +21,7 @@ namespace {
 // Under AddressSanitizer Ipopt solves are many times slower (MUMPS's work
 // arrays go through ASan's mmap allocator): the sanitizer build checks 2
 // intervals per test, the Release build 8.
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(EXSCHED_TEST_SANITIZED)
 constexpr std::uint64_t kIntervals = 2;
 #else
 constexpr std::uint64_t kIntervals = 8;

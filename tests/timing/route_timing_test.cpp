@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "test_support.hpp"
+
 #include <cmath>
 #include <memory>
 #include <random>
@@ -14,7 +16,7 @@ namespace {
 // Under AddressSanitizer Ipopt solves are many times slower (MUMPS's work
 // arrays go through ASan's mmap allocator, which clears them), so the
 // sanitizer build runs a sample; the Release build runs the full 2 x 120 routes.
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(EXSCHED_TEST_SANITIZED)
 constexpr int kRoutes = 8;
 #else
 constexpr int kRoutes = 120;
