@@ -22,39 +22,54 @@ trap 'rm -rf "$tmp"' EXIT
 instances=("$tmp/office.json" "$tmp/optw40.json" tests/data/good/tiny-solomon.txt)
 mapfile -t backends < <("$a" backends | cut -f1)
 
-# Drops what depends on the clock: wall and solve times, any stat named
-# *time_s, the trajectory's time stamps.
-normalise() {
-  "$py" - "$1" <<'EOF'
-import json, sys
-d = json.load(open(sys.argv[1]))
-d.pop("wall_time_s", None)
-d["stats"] = {k: v for k, v in (d.get("stats") or {}).items() if not k.endswith("time_s") and not k.endswith("_s")}
-d["trajectory"] = [p[1] for p in (d.get("trajectory") or [])]
-print(json.dumps(d, sort_keys=True))
-EOF
+# Every solve, $lanes at a time (EXSCHED_JOBS, default the core count): the
+# results must not depend on what else runs beside them.
+lanes="${EXSCHED_JOBS:-$(nproc)}"
+run_solve() {  # run_solve EXSCHED INSTANCE BACKEND OUT
+  "$1" solve "$2" -b "$3" --seed 3 --node-limit 30 --time-limit 300 -o "$4" 2>/dev/null ||
+    { echo "check-determinism: $1 solve $2 -b $3 failed" >&2; return 255; }
 }
-
-solves=0
+export -f run_solve
+: > "$tmp/solves"
+: > "$tmp/pairs"
 for inst in "${instances[@]}"; do
   for be in "${backends[@]}"; do
     name="$(basename "$inst" | tr . _)-$be"
-    for run in "a1:$a" "a2:$a" ${b:+"b:$b"}; do
+    for run in ${b:+"b:$b"} "a1:$a" "a2:$a"; do
       tag="${run%%:*}" bin="${run#*:}"
-      "$bin" solve "$inst" -b "$be" --seed 3 --node-limit 30 --time-limit 300 -o "$tmp/$name.$tag.json" 2>/dev/null ||
-        { echo "check-determinism: $bin solve $inst -b $be failed" >&2; exit 1; }
-      normalise "$tmp/$name.$tag.json" > "$tmp/$name.$tag.norm"
+      printf '%s\0%s\0%s\0%s\0' "$bin" "$inst" "$be" "$tmp/$name.$tag.json" >> "$tmp/solves"
     done
-    for tag in a2 ${b:+b}; do
-      if ! cmp -s "$tmp/$name.a1.norm" "$tmp/$name.$tag.norm"; then
-        echo "check-determinism: $be on $inst differs between run a1 and run $tag:" >&2
-        diff <(tr ',' '\n' < "$tmp/$name.a1.norm") <(tr ',' '\n' < "$tmp/$name.$tag.norm") | head -20 >&2
-        exit 1
-      fi
-    done
-    solves=$((solves + 1))
+    printf '%s\t%s\t%s\n' "$tmp/$name" "$be" "$inst" >> "$tmp/pairs"
   done
 done
+xargs -0 -n 4 -P "$lanes" bash -c 'run_solve "$@"' _ < "$tmp/solves"
+
+# Run a1 against a2 (and b) once what depends on the clock is dropped: wall
+# and solve times, any stat named *time_s, the trajectory's time stamps.
+solves=$("$py" - "$tmp/pairs" ${b:+b} <<'EOF'
+import difflib, json, sys
+def normalise(path):
+    d = json.load(open(path))
+    d.pop("wall_time_s", None)
+    d["stats"] = {k: v for k, v in (d.get("stats") or {}).items() if not k.endswith("time_s") and not k.endswith("_s")}
+    d["trajectory"] = [p[1] for p in (d.get("trajectory") or [])]
+    return json.dumps(d, sort_keys=True)
+tags = ["a2"] + sys.argv[2:]
+count = 0
+for line in open(sys.argv[1]):
+    stem, be, inst = line.rstrip("\n").split("\t")
+    first = normalise(f"{stem}.a1.json")
+    for tag in tags:
+        other = normalise(f"{stem}.{tag}.json")
+        if other != first:
+            print(f"check-determinism: {be} on {inst} differs between run a1 and run {tag}:", file=sys.stderr)
+            diff = difflib.unified_diff(first.split(","), other.split(","), lineterm="", n=0)
+            print("\n".join(list(diff)[:20]), file=sys.stderr)
+            sys.exit(1)
+    count += 1
+print(count)
+EOF
+)
 
 # The runner: one job or two at a time, the same records.
 cat > "$tmp/suite.json" <<EOF
@@ -62,8 +77,11 @@ cat > "$tmp/suite.json" <<EOF
  "instances": [{"family": "optw-random", "generator": "optw-random", "params": {"visits": [15, 30]}, "seeds": [1, 2]}],
  "backends": "all", "seeds": [4], "time_limit_s": 120, "grace_s": 30, "node_limit": 30}
 EOF
-"$a" bench run "$tmp/suite.json" -o "$tmp/j1.jsonl" --jobs 1 >/dev/null 2>&1
+# The two runs go side by side: the records must not depend on the load either.
+"$a" bench run "$tmp/suite.json" -o "$tmp/j1.jsonl" --jobs 1 >/dev/null 2>&1 &
+j1=$!
 "$a" bench run "$tmp/suite.json" -o "$tmp/j2.jsonl" --jobs 2 >/dev/null 2>&1
+wait "$j1"
 jobs=$("$py" - "$tmp/j1.jsonl" "$tmp/j2.jsonl" <<'EOF'
 import json, sys
 clock = {"wall_time_s", "solve_time_s", "cpu_time_s", "peak_memory_mb", "finished_at", "machine", "exsched", "stderr"}
