@@ -10,13 +10,11 @@ option(BUILD_TESTING "Build the GoogleTest suite" ON)
 option(EXSCHED_BENCHMARKS "Build the Google Benchmark targets" ON)
 option(EXSCHED_WERROR "Treat warnings as errors" OFF)
 option(EXSCHED_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-option(EXSCHED_FUZZ "Build only the libFuzzer targets (clang; the fuzz preset, scripts/fuzz.sh)" OFF)
-if(EXSCHED_FUZZ)
-  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-    message(FATAL_ERROR "EXSCHED_FUZZ needs clang (libFuzzer): configure with the fuzz preset")
-  endif()
-  set(BUILD_TESTING OFF CACHE BOOL "" FORCE)
-  set(EXSCHED_BENCHMARKS OFF CACHE BOOL "" FORCE)
+# With clang (the debug preset), the sanitizer build also builds the libFuzzer
+# targets (tests/fuzz, scripts/fuzz.sh) on the same instrumented libraries.
+set(EXSCHED_FUZZ OFF)
+if(EXSCHED_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  set(EXSCHED_FUZZ ON)
 endif()
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
@@ -31,6 +29,11 @@ endif()
 if(EXSCHED_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # The libraries and programs at -O1, as ASan's documentation advises for a
+  # usable speed (the solvers are where the suite spends its time); tests/
+  # compiles its test cases at -O0, where compiling them costs more than
+  # running them.
+  add_compile_options(-O1)
 endif()
 
 # Git commit for result provenance.
@@ -48,11 +51,10 @@ find_package(PkgConfig REQUIRED)
 
 add_subdirectory(problems)
 add_subdirectory(solvers)
+add_subdirectory(bench)
 if(EXSCHED_FUZZ)
   add_subdirectory(tests/fuzz)
-  return()
 endif()
-add_subdirectory(bench)
 
 if(BUILD_TESTING)
   enable_testing()

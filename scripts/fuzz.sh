@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets (clang, -fsanitize=fuzzer,address,undefined; the
-# fuzz preset) and runs each for SECONDS (default 60), two at a time.
+# Builds the libFuzzer targets (in the sanitizer build, build/debug: the debug
+# preset, clang, ASan + UBSan, -fsanitize=fuzzer) and runs each for SECONDS
+# (default 60), two at a time.
 #   ./scripts/fuzz.sh [SECONDS] [TARGET...]     targets: optw tsptw problem_json
 #                                               solution_json suite_json results_jsonl check
 # Corpora grow in build/fuzz/corpus/TARGET (kept between runs); seeds come from
@@ -24,10 +25,11 @@ for t in "${targets[@]}"; do
 done
 parallel="${FUZZ_PARALLEL:-2}"
 
-echo "== build (fuzz)"
-cmake --preset fuzz >/dev/null
-cmake --build --preset fuzz -j "${EXSCHED_JOBS:-$(nproc)}"
+echo "== build (fuzz targets in build/debug)"
+cmake --preset debug >/dev/null
+cmake --build --preset debug -j "${EXSCHED_JOBS:-$(nproc)}" --target "${targets[@]/#/fuzz_}"
 
+bin="$root/build/debug/bin"
 out="$root/build/fuzz"
 data="${EXSCHED_DATA:-$root/../shared/instances}"
 [ -d "$data" ] || { echo "fuzz.sh: no data folder at $data: seeding from tests/data only"; data=""; }
@@ -63,7 +65,7 @@ run_one() {
   start="$(date +%s)"
   # -timeout: one input taking 10 s is a finding (a hang); -rss_limit_mb: so is 2 GB.
   /usr/bin/time -f "%U %S" -o "$out/logs/$t.time" \
-    "$out/bin/fuzz_$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+    "$bin/fuzz_$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
       -artifact_prefix="$out/findings/$t/" "$out/corpus/$t" "$out/seeds/$t" >"$log" 2>&1 || true
   end="$(date +%s)"
   local cpu execs cov crashes
@@ -90,7 +92,7 @@ for t in "${targets[@]}"; do
   for f in "$out/findings/$t"/*; do
     status=1
     echo "fuzz.sh: FINDING in $t: $f"
-    echo "  replay: $out/bin/fuzz_$t '$f'    (log: $out/logs/$t.log)"
+    echo "  replay: $bin/fuzz_$t '$f'    (log: $out/logs/$t.log)"
     grep -m1 -E 'ERROR|fuzz finding|runtime error' "$out/logs/$t.log" | sed 's/^/  /' || true
   done
 done

@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds, and runs the whole test suite (GoogleTest via ctest):
-# first the Release build, then scripts/kill-resume.sh (a sweep killed 20 times and resumed),
-# scripts/test-slurm.sh (a real one-node Slurm cluster) and
-# every libFuzzer target for 10 s (scripts/fuzz.sh 10), then the Debug build under
-# AddressSanitizer + UndefinedBehaviorSanitizer, then scripts/check-determinism.sh across
-# the Release and Debug builds.
+# first the Release build (gcc), then scripts/kill-resume.sh (a sweep killed 20 times and
+# resumed), scripts/test-slurm.sh (a real one-node Slurm cluster), then the Debug build
+# (clang, AddressSanitizer + UndefinedBehaviorSanitizer; it holds the libFuzzer targets too):
+# every libFuzzer target for 10 s (scripts/fuzz.sh 10), the suite, and
+# scripts/check-determinism.sh across the Release and Debug builds.
 #   ./scripts/test.sh            all of it
 #   ./scripts/test.sh release    Release only
 #   ./scripts/test.sh debug      Debug (ASan + UBSan) only
@@ -24,15 +24,11 @@ stage() {  # stage NAME: ends the running stage, starts NAME
   [ -n "$1" ] && echo "== $1"
   return 0
 }
-run_preset() {
-  local preset="$1"
-  stage "build ($preset)"
-  ./scripts/build.sh "$preset"
-  stage "test ($preset)"
-  ctest --preset "$preset" -j "$jobs" --timeout 900
-}
+build_preset() { stage "build ($1)"; ./scripts/build.sh "$1"; }
+test_preset() { stage "test ($1)"; ctest --preset "$1" -j "$jobs" --timeout 900; }
+run_preset() { build_preset "$1"; test_preset "$1"; }
 run_slurm() { stage "slurm"; ./scripts/test-slurm.sh; }
-run_fuzz() { stage "fuzz (build and ${FUZZ_SECONDS:-10} s per target)"; ./scripts/fuzz.sh "${FUZZ_SECONDS:-10}"; }
+run_fuzz() { stage "fuzz (${FUZZ_SECONDS:-10} s per target)"; ./scripts/fuzz.sh "${FUZZ_SECONDS:-10}"; }
 # The stage times are printed on failure too (the stage that failed last).
 trap 'status=$?; if [ $status -ne 0 ]; then stage ""; printf "== stage times until the failure (total %d s)\n%s" "$SECONDS" "$timings"; fi' EXIT
 stage "setup (installs what is missing)"
@@ -43,8 +39,9 @@ case "$which" in
     stage "kill and resume (up to 20 SIGKILLs of a sweep's runner, then resumed to the end)"
     ./scripts/kill-resume.sh build/release/bin/exsched 20 1
     run_slurm
+    build_preset debug
     run_fuzz
-    run_preset debug
+    test_preset debug
     stage "determinism (Release and Debug builds, same seeds)"
     ./scripts/check-determinism.sh build/release/bin/exsched build/debug/bin/exsched
     ;;

@@ -1,6 +1,12 @@
 # The test suite: one GoogleTest executable per part, registered with ctest.
 # Tests that need ../shared/instances read EXSCHED_DATA (default: the sibling
 # folder of the checkout) and GTEST_SKIP with a message when it is absent.
+# The sanitizer build compiles the libraries at -O1 (CMakeLists.txt) and the
+# test cases at -O0 (the later flag wins).
+if(EXSCHED_SANITIZE)
+  add_compile_options(-O0)
+endif()
+
 add_library(exsched_test_support INTERFACE)
 target_include_directories(exsched_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_compile_definitions(exsched_test_support INTERFACE
