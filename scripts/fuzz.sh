@@ -26,8 +26,7 @@ done
 parallel="${FUZZ_PARALLEL:-2}"
 
 echo "== build (fuzz targets in build/debug)"
-cmake --preset debug >/dev/null
-cmake --build --preset debug -j "${EXSCHED_JOBS:-$(nproc)}" --target "${targets[@]/#/fuzz_}"
+./scripts/build.sh debug --target "${targets[@]/#/fuzz_}"
 
 bin="$root/build/debug/bin"
 out="$root/build/fuzz"
