@@ -5,6 +5,7 @@ add_library(exsched_dp
   ${CMAKE_CURRENT_SOURCE_DIR}/instance.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/completion_bound.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/labeling.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/pulse.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/pwl.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/td_labeling.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/tsptw.cpp

@@ -19,6 +19,7 @@
 #include "exsched/solvers/primal_start.hpp"
 #include "exsched/solvers/solver.hpp"
 #include "labeling.hpp"
+#include "pulse.hpp"
 #include "tsptw.hpp"
 
 namespace exsched {
@@ -27,6 +28,7 @@ namespace {
 
 enum class Add { all, one };
 enum class Scope { route, cycle };
+enum class Algorithm { labeling, pulse };
 
 struct DpOptions {
   PrimalStart start;
@@ -35,6 +37,10 @@ struct DpOptions {
   Scope dssr_memory = Scope::route;
   int ng_size = 0;
   bool completion_bound = true;
+  Algorithm algorithm = Algorithm::labeling;
+  int pulse_bound_steps = 25;
+  double pulse_bound_share = 0.3;
+  long long pulse_entry_pulses = 100000;
 };
 
 // Index of the objective the labeling maximises (the first reward objective).
@@ -91,7 +97,19 @@ class DpSolver final : public Backend<DpOptions> {
                 "memory; 0: none, the first pass is the plain relaxation)")
         .flag("completion-bound", &O::completion_bound,
               "prune with the backward bound on the reward still collectable from a visit at a start time "
-              "(false: only the effective windows and the sum of the unused rewards)");
+              "(false: only the effective windows and the sum of the unused rewards)")
+        .choice("algorithm", &O::algorithm, {{"labeling", Algorithm::labeling}, {"pulse", Algorithm::pulse}},
+                "labeling (DSSR passes, above) or pulse: a depth-first search over elementary routes with bound, "
+                "window and rollback pruning (docs/dp.md; constant rewards only)")
+        .number("pulse-bound-steps", &O::pulse_bound_steps, 0, 10000,
+                "algorithm=pulse: time steps of the bounding table (the best elementary reward from each visit at "
+                "each step, by the pulse itself; 0: no table, the completion bound alone)")
+        .number("pulse-bound-share", &O::pulse_bound_share, 0.0, 1.0,
+                "algorithm=pulse: share of the remaining time the bounding table may take; entries it has no time "
+                "for fall back to the completion bound")
+        .number("pulse-entry-pulses", &O::pulse_entry_pulses, 1, 1e12,
+                "algorithm=pulse: pulses one entry of the bounding table may take; an entry that needs more stays "
+                "unknown (the completion bound stands in)");
     return t;
   }
 
@@ -101,6 +119,11 @@ class DpSolver final : public Backend<DpOptions> {
 
 Result DpSolver::do_solve(const Problem& p, const SolveOptions& opt, const DpOptions& o, const Deadline& clock) {
   if (p.has_required()) return dp::solve_tsptw_problem(p, opt, static_cast<double>(o.label_limit), collaborators_, clock);
+  if (o.algorithm == Algorithm::pulse)
+    for (const Visit& v : p.visits)
+      if (!v.reward.is_constant())
+        return no_schedule(name(), Status::unsupported,
+                           "dp: algorithm=pulse needs constant rewards (visit '" + v.name + "' has a time-dependent one)");
   Result res;
   const int obj = reward_objective(p);
 
@@ -169,7 +192,21 @@ Result DpSolver::do_solve(const Problem& p, const SolveOptions& opt, const DpOpt
   Status status = Status::error;
   std::string message;
   const dp::PassLimits lim{&clock, o.label_limit, opt.node_limit, &nodes};
-  while (bound != dp::kNone) {
+  if (o.algorithm == Algorithm::pulse && bound != dp::kNone) {
+    const dp::PulseResult pr = dp::pulse_search(
+        in, cb, inc, opt.relative_gap, {&clock, opt.node_limit, &nodes, o.pulse_bound_steps, o.pulse_bound_share,
+                  o.pulse_entry_pulses});
+    status = pr.end == dp::PassEnd::done ? (inc.has ? Status::optimal : Status::infeasible)
+             : pr.end == dp::PassEnd::time_limit ? Status::time_limit : Status::node_limit;
+    if (pr.end != dp::PassEnd::done) bound = std::min(bound, pr.bound);
+    res.stats["pulse_pruned_bound"] = static_cast<double>(pr.pruned_bound);
+    res.stats["pulse_pruned_rollback"] = static_cast<double>(pr.pruned_rollback);
+    res.stats["pulse_pruned_window"] = static_cast<double>(pr.pruned_window);
+    res.stats["pulse_bounding_pulses"] = static_cast<double>(pr.bounding_pulses);
+    res.stats["pulse_table_entries"] = pr.table_entries;
+    res.stats["pulse_bounding_time_s"] = pr.bounding_time_s;
+  }
+  while (o.algorithm == Algorithm::labeling && bound != dp::kNone) {
     if (clock.expired()) {
       status = Status::time_limit;
       break;
