@@ -130,7 +130,10 @@ class Pulse {
   }
 
   void tick() {
-    if (lim_.node_limit >= 0 && *lim_.nodes >= lim_.node_limit) stop_ = PassEnd::node_limit;
+    if (lim_.node_limit >= 0 && *lim_.nodes >= lim_.node_limit) {
+      stop_ = PassEnd::node_limit;
+      return;
+    }
     ++*lim_.nodes;
     if ((++pulses_ & 1023) == 0) {
       if (lim_.clock->expired()) stop_ = PassEnd::time_limit;

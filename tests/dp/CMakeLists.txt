@@ -5,6 +5,7 @@
 exsched_add_test(dp_test
   ${CMAKE_CURRENT_SOURCE_DIR}/dp_exact_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/dp_limits_test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/dp_pulse_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/dp_time_dependent_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/dp_tsptw_test.cpp
   ${CMAKE_SOURCE_DIR}/tests/mip/lsan_suppressions.cpp)

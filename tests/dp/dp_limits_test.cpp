@@ -14,18 +14,9 @@ namespace {
 
 using testing::expect_bounds_at_least;
 using testing::expect_valid;
+using testing::large_optw;
+using testing::medium;
 using testing::run_dp;
-
-// An OPTW-like instance that dp proves in well under a second, but not in a
-// few hundred labels.
-Problem medium() {
-  OptwRandomParams o;
-  o.visits = 30;
-  o.seed = 4;
-  o.window_width = 120.0;
-  o.budget = 300.0;
-  return generate_optw_random(o);
-}
 
 double medium_optimum() {
   static const double v = [] {
@@ -78,12 +69,7 @@ TEST(DpLimits, NodeLimitGivesAValidIncumbentAndBound) {
 }
 
 TEST(DpLimits, TimeLimitOnALargeInstanceGivesAValidIncumbentAndBound) {
-  OptwRandomParams big;
-  big.visits = 150;
-  big.window_width = 400.0;
-  big.budget = 600.0;
-  big.service = 2.0;
-  const Problem p = generate_optw_random(big);
+  const Problem p = large_optw();
   const Result r = run_dp(p, {}, 0.5);
   ASSERT_EQ(r.status, Status::time_limit) << r.message;
   EXPECT_LE(r.wall_time_s, 2.0);

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "../mip/gap_backends_support.hpp"
+#include "exsched/problem/generators.hpp"
 
 namespace exsched::dp::testing {
 
@@ -35,6 +36,27 @@ inline void expect_bounds_at_least(const Result& r, double optimum) {
       EXPECT_GE(v, optimum - 1e-6) << k;
     }
   EXPECT_GE(r.stats.at("initial_bound"), optimum - 1e-6);
+}
+
+// An OPTW-like instance that dp proves in well under a second, but not in a
+// few hundred labels.
+inline Problem medium() {
+  OptwRandomParams o;
+  o.visits = 30;
+  o.seed = 4;
+  o.window_width = 120.0;
+  o.budget = 300.0;
+  return generate_optw_random(o);
+}
+
+// 150 visits, wide windows: no exact search ends in half a second.
+inline Problem large_optw() {
+  OptwRandomParams big;
+  big.visits = 150;
+  big.window_width = 400.0;
+  big.budget = 600.0;
+  big.service = 2.0;
+  return generate_optw_random(big);
 }
 
 // A gap over an asymmetric random matrix (no triangle inequality), point
