@@ -142,7 +142,7 @@ TEST(BenchRun, ARealBackendAboveTheMemoryLimitIsRecordedAsMemoryLimit) {
   Scratch tmp;
   write_text(tmp / "s.json", R"({"format": "exsched-suite", "version": 1, "name": "memory",
     "instances": [{"generator": "optw-random", "params": {"visits": 1000}, "seeds": [1]}],
-    "backends": [{"name": "glpk", "memory_mb": 80}, {"name": "ils", "memory_mb": 1024}],
+    "backends": [{"name": "glpk", "memory_mb": 80, "time_limit_s": 60}, {"name": "hill-climb", "memory_mb": 1024}],
     "time_limit_s": 4, "grace_s": 2})");
   const auto results = tmp / "r.jsonl";
   const Ran r = cli({"bench", "run", (tmp / "s.json").string(), "-o", results.string(), "--jobs", "1"}, tmp.path());
@@ -152,9 +152,11 @@ TEST(BenchRun, ARealBackendAboveTheMemoryLimitIsRecordedAsMemoryLimit) {
   ASSERT_EQ(by.size(), 2u) << r.err;
   EXPECT_EQ(by["glpk"]["status"], "memory_limit") << by["glpk"];
   EXPECT_TRUE(by["glpk"]["check"].is_null()) << by["glpk"];
-  // ils runs to its limit on 1,000 visits under the sanitizers, with its incumbent.
-  EXPECT_TRUE(by["ils"]["status"] == "feasible" || by["ils"]["status"] == "time_limit") << by["ils"];
-  EXPECT_TRUE(by["ils"]["check"]["valid"].get<bool>()) << by["ils"];
+  // glpk's limit is far: it reaches 80 MB while building its model however
+  // loaded the machine is. The next job runs as usual (hill-climb needs
+  // milliseconds and 20 MB here, so the load cannot stop it either).
+  EXPECT_EQ(by["hill-climb"]["status"], "feasible") << by["hill-climb"];
+  EXPECT_TRUE(by["hill-climb"]["check"]["valid"].get<bool>()) << by["hill-climb"];
 }
 
 TEST(BenchRun, MissingDataSkipsThoseSourcesAndRunsTheRest) {
