@@ -44,9 +44,9 @@ void validate(const SimulationConfig& c) {
     const std::unique_ptr<Solver> s = make_solver(a.backend);
     const std::vector<OptionSpec> specs = s->options();
     Params mine;
-    for (const auto& [k, v] : c.params)
-      if (std::any_of(specs.begin(), specs.end(), [&](const OptionSpec& o) { return o.name == k; }))
-        mine[k] = v, used[k] = true;
+    for (const auto& kv : c.params)
+      if (std::any_of(specs.begin(), specs.end(), [&kv](const OptionSpec& o) { return o.name == kv.first; }))
+        mine[kv.first] = kv.second, used[kv.first] = true;
     validate_params(a.backend, specs, mine);  // a bad value, named
   }
   for (const auto& [k, u] : used)
