@@ -63,7 +63,7 @@ std::vector<double> eq3_prior_mean(const TruthRanges& r, int minutes) {
 
 namespace {
 
-double objective(const std::vector<double>& x, std::vector<double>& grad, void* data) {
+double likelihood_for_nlopt(const std::vector<double>& x, std::vector<double>& grad, void* data) {
   const auto* terms = static_cast<const std::vector<WeightedLabel>*>(data);
   double g[3];
   const double v = gaussian_log_likelihood({x[0], x[1], x[2]}, *terms, grad.empty() ? nullptr : g);
@@ -94,7 +94,7 @@ DoorTruth GaussianLearner::fit(std::span<const Observation> obs, const DoorTruth
       std::vector<double> x{0.5 * (r.a_min + r.a_max), r.mu_min + (k + 0.5) * (r.mu_max - r.mu_min) / n,
                             r.sigma_min + f * (r.sigma_max - r.sigma_min)};
       std::vector<double> unused;
-      const double v = objective(x, unused, &terms);
+      const double v = likelihood_for_nlopt(x, unused, &terms);
       grid.emplace_back(std::isfinite(v) ? v : -std::numeric_limits<double>::infinity(), std::move(x));
     }
   std::stable_sort(grid.begin(), grid.end(), [](const auto& p, const auto& q) { return p.first > q.first; });
@@ -106,7 +106,7 @@ DoorTruth GaussianLearner::fit(std::span<const Observation> obs, const DoorTruth
   nlopt::opt opt(nlopt::LD_LBFGS, 3);
   opt.set_lower_bounds(lo);
   opt.set_upper_bounds(hi);
-  opt.set_max_objective(objective, &terms);
+  opt.set_max_objective(likelihood_for_nlopt, &terms);
   opt.set_xtol_rel(o.xtol_rel);
   opt.set_ftol_rel(o.ftol_rel);
   opt.set_maxeval(o.max_evals);
@@ -123,7 +123,7 @@ DoorTruth GaussianLearner::fit(std::span<const Observation> obs, const DoorTruth
     } catch (const nlopt::roundoff_limited&) {
       // Stopped by roundoff near the optimum: x is NLopt's best point.
       std::vector<double> unused;
-      value = objective(x, unused, &terms);
+      value = likelihood_for_nlopt(x, unused, &terms);
     } catch (const std::exception&) {
       continue;  // this start failed (forced stop, invalid arguments, ...): drop it
     }

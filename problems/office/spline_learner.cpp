@@ -76,7 +76,7 @@ struct Data {
   double lambda = 0.0;
 };
 
-double objective(const std::vector<double>& x, std::vector<double>& grad, void* data) {
+double posterior_for_nlopt(const std::vector<double>& x, std::vector<double>& grad, void* data) {
   const auto* d = static_cast<const Data*>(data);
   return spline_log_posterior(x, d->terms, *d->rough, d->lambda, grad.empty() ? nullptr : grad.data());
 }
@@ -125,7 +125,7 @@ void SplineLearner::fit_door(DoorId door, std::span<const Observation> obs) {
   nlopt::opt opt(nlopt::LD_LBFGS, static_cast<unsigned>(n));
   opt.set_lower_bounds(-options_.bound);
   opt.set_upper_bounds(options_.bound);
-  opt.set_max_objective(objective, &data);
+  opt.set_max_objective(posterior_for_nlopt, &data);
   opt.set_xtol_rel(options_.xtol_rel);
   opt.set_ftol_rel(options_.ftol_rel);
   opt.set_maxeval(options_.max_evals);
@@ -134,13 +134,13 @@ void SplineLearner::fit_door(DoorId door, std::span<const Observation> obs) {
     opt.optimize(x, value);
   } catch (const nlopt::roundoff_limited&) {
     std::vector<double> unused;
-    value = objective(x, unused, &data);  // NLopt's best point, stopped by roundoff
+    value = posterior_for_nlopt(x, unused, &data);  // NLopt's best point, stopped by roundoff
   } catch (const std::exception&) {
     return;  // keep the previous fit
   }
   std::vector<double> unused;
   const std::vector<double> old(c, c + n);
-  if (std::isfinite(value) && value >= objective(old, unused, &data)) std::copy(x.begin(), x.end(), c);
+  if (std::isfinite(value) && value >= posterior_for_nlopt(old, unused, &data)) std::copy(x.begin(), x.end(), c);
 }
 
 double SplineLearner::curve(DoorId door, Time t) const {

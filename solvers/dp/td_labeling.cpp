@@ -32,10 +32,10 @@ struct TLabel {
   int npts;
 };
 
-struct Item {
+struct QueueItem {
   double t, r;
   int id;
-  bool operator<(const Item& o) const {
+  bool operator<(const QueueItem& o) const {
     if (t != o.t) return t > o.t;
     if (r != o.r) return r < o.r;
     return id > o.id;
@@ -241,7 +241,7 @@ class TdPass {
   Chunked<std::uint64_t> bits_;  // words_ per label
   std::vector<std::vector<int>> settled_;
   std::vector<std::vector<double>> best_top_;  // per visit: prefix maxima of the settled labels' tops
-  std::priority_queue<Item> heap_ = reserved_heap<Item>(lim_.label_limit, in_.n);
+  std::priority_queue<QueueItem> heap_ = reserved_heap<QueueItem>(lim_.label_limit, in_.n);
   std::vector<std::uint64_t> parent_bits_, scratch_;
   ElementaryCheck elementary_;
   PassResult res_;

@@ -21,7 +21,7 @@ std::uint64_t mix(std::uint64_t z) {
   return z ^ (z >> 31);
 }
 
-struct Label {
+struct TsptwLabel {
   double t = 0.0;     // completion time of `last` (its end site reached, service done)
   double c = 0.0;     // travel so far
   double rest = 0.0;  // sum of the cheapest incoming steps of the unvisited visits
@@ -58,7 +58,7 @@ class Search {
       res.message = "the time limit ran out in the setup (shortest paths between the sites)";
       return finish(res);
     }
-    Label root;
+    TsptwLabel root;
     root.t = t_begin_;
     for (double m : min_in_) root.rest += m;
     chain_.push_back(root);
@@ -103,7 +103,7 @@ class Search {
       best_c = tt(start_, end_);
     } else {
       for (int li : cur) {
-        const Label& L = chain_[ux(li)];
+        const TsptwLabel& L = chain_[ux(li)];
         const double step = tt(to_site(L.last), end_);
         if (L.t + step > t_end_ + kTol) continue;
         if (L.c + step < best_c - kTol) best = li, best_c = L.c + step;
@@ -155,7 +155,7 @@ class Search {
 
   // Extends label `li` (visited set `set`) by every unvisited visit.
   std::optional<Status> expand(int li, const std::uint64_t* set, bool last_layer) {
-    const Label L = chain_[ux(li)];
+    const TsptwLabel L = chain_[ux(li)];
     const std::size_t at = to_site(L.last);
     for (int j = 0; j < n_; ++j) {
       if (has(set, j)) continue;
@@ -165,7 +165,7 @@ class Search {
       const double step = tt(at, from(j));
       const double s = std::max(L.t + step, v.window_open);
       if (s > v.window_close + kTol) continue;
-      Label x;
+      TsptwLabel x;
       x.t = s + v.duration;
       x.c = L.c + step;
       x.rest = L.rest - min_in_[ux(j)];
@@ -188,7 +188,7 @@ class Search {
 
   // Every unvisited visit can still start by its close, and the end can
   // still be reached by t_end.
-  bool reachable(const Label& x, const std::uint64_t* set, int j, bool last_layer) const {
+  bool reachable(const TsptwLabel& x, const std::uint64_t* set, int j, bool last_layer) const {
     const std::size_t here = to(j);
     if (x.t + (last_layer ? tt(here, end_) : sp(here, end_)) > t_end_ + kTol) return false;
     for (int k = 0; k < n_; ++k)
@@ -196,7 +196,7 @@ class Search {
     return true;
   }
 
-  void insert(const Label& x, const std::uint64_t* set, int j) {
+  void insert(const TsptwLabel& x, const std::uint64_t* set, int j) {
     scratch_.assign(set, set + words_);
     scratch_[ux(j) / 64] |= std::uint64_t{1} << (ux(j) % 64);
     std::uint64_t h = mix(static_cast<std::uint64_t>(j));
@@ -205,7 +205,7 @@ class Search {
     for (int k : bucket) {
       const int li = next_[ux(k)];
       if (dead_[ux(li)]) continue;
-      const Label& y = chain_[ux(li)];
+      const TsptwLabel& y = chain_[ux(li)];
       if (y.last != j || !std::equal(scratch_.begin(), scratch_.end(), next_sets_.begin() + static_cast<std::ptrdiff_t>(ux(k) * words_)))
         continue;
       if (y.t <= x.t + kTol && y.c <= x.c + kTol) {
@@ -239,7 +239,7 @@ class Search {
   std::size_t sites_ = 0;
   std::vector<double> sp_, min_in_;
   double min_end_ = 0.0;
-  std::vector<Label> chain_;
+  std::vector<TsptwLabel> chain_;
   std::vector<char> dead_ = {0};
   std::vector<int> next_;
   std::vector<std::uint64_t> next_sets_, scratch_;

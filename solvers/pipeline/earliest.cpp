@@ -11,7 +11,7 @@ namespace exsched {
 
 namespace {
 
-constexpr double kEps = 1e-9;
+using detail::kEps;
 // Dominance memo (same visited set, same last visit) is kept up to this many
 // visits (the set is a bitmask); below kMemoFrom visits it costs more than it saves.
 constexpr std::size_t kMemoUpTo = 24;

@@ -11,7 +11,7 @@ namespace exsched {
 
 namespace {
 
-constexpr double kEps = 1e-9;
+using detail::kEps;
 
 class TeamSearch {
  public:

@@ -1,6 +1,6 @@
 #pragma once
 // What the one-robot and the team order searches (earliest.cpp,
-// earliest_team.cpp) share: the node and time budget, how a search reports
+// earliest_team.cpp) share: the time tolerance, the node and time budget, how a search reports
 // its outcome, and the check of the visit indices.
 #include <cstdint>
 #include <optional>
@@ -10,6 +10,9 @@
 #include "exsched/solvers/pipeline/earliest.hpp"
 
 namespace exsched::detail {
+
+// Times and sums of times are rounded doubles; comparisons allow this much.
+inline constexpr double kEps = 1e-9;
 
 struct SearchBudget {
   const EarliestOptions& opt;

@@ -19,6 +19,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "exsched/runner/jobs.hpp"
 #include "test_support.hpp"
 
 extern char** environ;
@@ -47,6 +48,17 @@ class Scratch {
  private:
   fs::path dir_;
 };
+
+/// What `runner::expand` needs in a test: generated instances cached under
+/// `tmp`, notes kept in `notes` when given.
+inline runner::ExpandContext expand_context(const Scratch& tmp, std::vector<std::string>* notes = nullptr) {
+  runner::ExpandContext ctx;
+  ctx.cache_dir = (tmp / "instances").string();
+  ctx.note = [notes](const std::string& s) {
+    if (notes) notes->push_back(s);
+  };
+  return ctx;
+}
 
 inline void write_text(const fs::path& p, const std::string& text) {
   std::ofstream out(p, std::ios::binary);

@@ -15,19 +15,12 @@
 namespace exsched::bench_test {
 namespace {
 
-runner::ExpandContext context(const Scratch& tmp) {
-  runner::ExpandContext ctx;
-  ctx.cache_dir = (tmp / "instances").string();
-  ctx.note = [](const std::string&) {};
-  return ctx;
-}
-
 TEST(BenchGaps, OfficeGapsSourceMakesEveryNonEmptyGapAsIntervalGapsDoes) {
   Scratch tmp;
   const runner::Suite s = runner::parse_suite(nlohmann::json::parse(R"({"format": "exsched-suite", "version": 1,
     "instances": [{"generator": "office-gaps", "seeds": [1, 2]}], "backends": ["none"], "time_limit_s": 1})"),
                                               "s.json");
-  const auto jobs = runner::expand(s, context(tmp));
+  const auto jobs = runner::expand(s, expand_context(tmp));
   std::size_t expected = 0;
   for (std::uint64_t seed : {1u, 2u}) {
     OfficeParams op;
@@ -91,8 +84,8 @@ TEST(BenchGaps, RepeatsAreSeparateJobsAndTheFirstKeepsTheIdOfARunWithoutRepeats)
     "backends": ["none", {"name": "hill-climb", "seeds": [1, 2]}], "time_limit_s": 1})";
   std::string three = one;
   three.replace(three.find("\"time_limit_s\""), 0, "\"repeats\": 3, ");
-  const auto a = runner::expand(runner::parse_suite(nlohmann::json::parse(one), "a.json"), context(tmp));
-  const auto b = runner::expand(runner::parse_suite(nlohmann::json::parse(three), "b.json"), context(tmp));
+  const auto a = runner::expand(runner::parse_suite(nlohmann::json::parse(one), "a.json"), expand_context(tmp));
+  const auto b = runner::expand(runner::parse_suite(nlohmann::json::parse(three), "b.json"), expand_context(tmp));
   ASSERT_EQ(a.size(), 3u);
   ASSERT_EQ(b.size(), 9u);
   // none x 3, then hill-climb seed 1 x 3, seed 2 x 3.
@@ -109,7 +102,7 @@ TEST(BenchGaps, RepeatsAreSeparateJobsAndTheFirstKeepsTheIdOfARunWithoutRepeats)
   // A backend's own repeats override the suite's; 0 is refused.
   std::string own = one;
   own.replace(own.find("\"seeds\": [1, 2]}"), 0, "\"repeats\": 2, ");
-  EXPECT_EQ(runner::expand(runner::parse_suite(nlohmann::json::parse(own), "c.json"), context(tmp)).size(), 5u);
+  EXPECT_EQ(runner::expand(runner::parse_suite(nlohmann::json::parse(own), "c.json"), expand_context(tmp)).size(), 5u);
   std::string zero = one;
   zero.replace(zero.find("\"time_limit_s\""), 0, "\"repeats\": 0, ");
   try {
@@ -129,8 +122,8 @@ TEST(BenchGaps, WarmupSolvesRunInTheChildAndChangeTheJobId) {
   // The jobs point into their suites: the suites outlive them.
   const runner::Suite sa = runner::parse_suite(nlohmann::json::parse(cold), "a.json");
   const runner::Suite sb = runner::parse_suite(nlohmann::json::parse(warm), "b.json");
-  const auto a = runner::expand(sa, context(tmp));
-  const auto b = runner::expand(sb, context(tmp));
+  const auto a = runner::expand(sa, expand_context(tmp));
+  const auto b = runner::expand(sb, expand_context(tmp));
   ASSERT_EQ(a.size(), b.size());
   EXPECT_NE(a[0].id, b[0].id);
   EXPECT_EQ(b[0].backend->warmup, 2);

@@ -8,7 +8,7 @@
 namespace exsched::bench_test {
 namespace {
 
-const char* kSuite = R"({"format": "exsched-suite", "version": 1, "name": "scripts",
+const char* kScriptsSuite = R"({"format": "exsched-suite", "version": 1, "name": "scripts",
   "instances": [{"generator": "optw-random", "params": {"visits": [5, 7]}, "seeds": [1, 2, 3]}],
   "backends": ["none", "hill-climb"], "time_limit_s": 2})";
 
@@ -28,7 +28,7 @@ std::set<std::string> suite_jobs(const Scratch& tmp) {
 TEST(BenchScripts, SweepParallelWithLocalWorkersCoversTheSuite) {
   if (!have("parallel")) GTEST_SKIP() << "skipped: GNU parallel not installed (./scripts/setup.sh installs it)";
   Scratch tmp;
-  write_text(tmp / "s.json", kSuite);
+  write_text(tmp / "s.json", kScriptsSuite);
   const auto expected = suite_jobs(tmp);
   ASSERT_EQ(expected.size(), 12u);
   const auto out = tmp / "sweep" / "results.jsonl";
@@ -54,7 +54,7 @@ TEST(BenchScripts, SlurmScriptParsesAndItsShardAndMergeModesWork) {
   EXPECT_EQ(run({"/bin/bash", "-n", script("sweep-slurm.sh")}, tmp.path()).code, 0);
   EXPECT_EQ(run({"/bin/bash", "-n", script("sweep-parallel.sh")}, tmp.path()).code, 0);
   EXPECT_EQ(run({"/bin/bash", "-n", script("run.sh")}, tmp.path()).code, 0);
-  write_text(tmp / "s.json", kSuite);
+  write_text(tmp / "s.json", kScriptsSuite);
   const auto expected = suite_jobs(tmp);
   const std::string outdir = (tmp / "slurm").string();
   for (int k = 1; k <= 2; ++k) {
@@ -77,7 +77,7 @@ TEST(BenchScripts, PlotsFromTheJsonLines) {
   if (std::system("/usr/bin/python3 -c 'import matplotlib' >/dev/null 2>&1") != 0)
     GTEST_SKIP() << "skipped: /usr/bin/python3 without matplotlib (./scripts/setup.sh installs python3-matplotlib)";
   Scratch tmp;
-  write_text(tmp / "s.json", kSuite);
+  write_text(tmp / "s.json", kScriptsSuite);
   const auto results = tmp / "r.jsonl";
   ASSERT_EQ(cli({"bench", "run", (tmp / "s.json").string(), "-o", results.string()}, tmp.path()).code, 0);
   const Ran r = run({"/usr/bin/python3", script("plots.py"), results.string(), "--out", (tmp / "plots").string()},

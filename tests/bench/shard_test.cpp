@@ -10,7 +10,7 @@
 namespace exsched::bench_test {
 namespace {
 
-const char* kSuite = R"({"format": "exsched-suite", "version": 1, "name": "shards",
+const char* kShardSuite = R"({"format": "exsched-suite", "version": 1, "name": "shards",
   "instances": [{"generator": "optw-random", "params": {"visits": [6, 9]}, "seeds": [1, 2, 3]},
                 {"generator": "office", "seeds": [1]}],
   "backends": ["none", "hill-climb"], "time_limit_s": 2})";
@@ -25,7 +25,7 @@ std::map<std::string, nlohmann::json> outcome_by_job(const std::vector<nlohmann:
 
 TEST(BenchShards, ThreeShardsMergedEqualTheUnshardedRun) {
   Scratch tmp;
-  write_text(tmp / "s.json", kSuite);
+  write_text(tmp / "s.json", kShardSuite);
   const std::string s = (tmp / "s.json").string();
   Ran r = cli({"bench", "run", s, "-o", (tmp / "all.jsonl").string(), "--jobs", "2"}, tmp.path());
   ASSERT_EQ(r.code, 0) << r.err;

@@ -37,15 +37,6 @@ std::string suite_text(const fs::path& problem, const std::string& extra_source,
          R"("backends": ["ils"], "time_limit_s": 0.3, "grace_s": 60})";
 }
 
-runner::ExpandContext context(const Scratch& tmp, std::vector<std::string>* notes = nullptr) {
-  runner::ExpandContext ctx;
-  ctx.cache_dir = (tmp / "instances").string();
-  ctx.note = [notes](const std::string& s) {
-    if (notes) notes->push_back(s);
-  };
-  return ctx;
-}
-
 TEST(BenchTeam, BadRobotsAndWidenWindowsGiveOneLineNamingTheField) {
   Scratch tmp;
   write_text(tmp / "square.json", kSquare);
@@ -134,7 +125,7 @@ TEST(BenchTeam, OneInstancePerTeamSizeWithItsOwnHashAndKnownValue) {
   j["known"] = {(tmp / "known.csv").string(), (tmp / "known-team.csv").string()};
   const runner::Suite s = runner::parse_suite(j, "s.json");
   ASSERT_EQ(s.instances[0].robots, (std::vector<std::size_t>{1, 2, 3}));
-  const auto jobs = runner::expand(s, context(tmp));
+  const auto jobs = runner::expand(s, expand_context(tmp));
   ASSERT_EQ(jobs.size(), 3u);
   // Without a data folder the id is the parent folder and the stem.
   const std::string id = tmp.path().filename().string() + "/square";
@@ -147,7 +138,7 @@ TEST(BenchTeam, OneInstancePerTeamSizeWithItsOwnHashAndKnownValue) {
   EXPECT_EQ(ids.size(), 3u);
   // One robot keeps the file's own hash, so old one-robot job ids stay valid.
   const runner::Suite plain = runner::parse_suite(nlohmann::json::parse(suite_text(tmp / "square.json", "")), "p.json");
-  const auto plain_jobs = runner::expand(plain, context(tmp));
+  const auto plain_jobs = runner::expand(plain, expand_context(tmp));
   ASSERT_EQ(plain_jobs.size(), 1u);
   EXPECT_EQ(plain_jobs[0].id, jobs[0].id);
   EXPECT_EQ(jobs[0].instance->robots, 1u);
@@ -165,7 +156,7 @@ TEST(BenchTeam, GeneratorSourcesTakeRobotsToo) {
   const runner::Suite s = runner::parse_suite(nlohmann::json::parse(R"({"format": "exsched-suite", "version": 1,
     "instances": [{"generator": "optw-random", "params": {"visits": 6}, "seeds": [1], "robots": [2, 4]}],
     "backends": ["ils"], "time_limit_s": 1})"), "g.json");
-  const auto jobs = runner::expand(s, context(tmp));
+  const auto jobs = runner::expand(s, expand_context(tmp));
   ASSERT_EQ(jobs.size(), 2u);
   EXPECT_EQ(jobs[0].instance->id, "optw-random/visits=6,seed=1/m=2");
   EXPECT_EQ(jobs[1].instance->id, "optw-random/visits=6,seed=1/m=4");
@@ -179,7 +170,7 @@ TEST(BenchTeam, WidenWindowsWritesAWidenedCopyIntoTheCache) {
   write_text(tmp / "square.json", kSquare);
   const runner::Suite s = runner::parse_suite(
       nlohmann::json::parse(suite_text(tmp / "square.json", ", \"widen_windows\": 2, \"robots\": [1, 2]")), "w.json");
-  const auto jobs = runner::expand(s, context(tmp));
+  const auto jobs = runner::expand(s, expand_context(tmp));
   ASSERT_EQ(jobs.size(), 2u);
   const std::string id = tmp.path().filename().string() + "/square";
   EXPECT_EQ(jobs[0].instance->id, id + "/widen=2");
@@ -198,7 +189,7 @@ TEST(BenchTeam, WidenWindowsWritesAWidenedCopyIntoTheCache) {
   // Factor 1 leaves the windows as they are (a copy with a different id).
   const runner::Suite one = runner::parse_suite(
       nlohmann::json::parse(suite_text(tmp / "square.json", ", \"widen_windows\": 1")), "w1.json");
-  const Problem q = runner::load_instance(*runner::expand(one, context(tmp)).at(0).instance);
+  const Problem q = runner::load_instance(*runner::expand(one, expand_context(tmp)).at(0).instance);
   EXPECT_EQ(q.visits[2].window_open, 20.0);
   EXPECT_EQ(q.visits[2].window_close, 40.0);
 }
@@ -306,7 +297,7 @@ TEST(BenchTeam, CommittedSuitesParseAndListTheTeamJobs) {
   EXPECT_DOUBLE_EQ(team.instances[0].widen_windows, 0.0);
   EXSCHED_REQUIRE_DATA(data);
   Scratch tmp;
-  auto ctx = context(tmp);
+  auto ctx = expand_context(tmp);
   ctx.data_dir = data.string();
   std::set<std::string> m2;
   std::map<std::size_t, std::size_t> office;  // robots -> jobs

@@ -15,9 +15,7 @@ namespace {
 using testing::LpFlavour;
 using testing::random_lp;
 
-bool close(double a, double b, double rel = 1e-7) {
-  return std::abs(a - b) <= rel * std::max({1.0, std::abs(a), std::abs(b)});
-}
+using testing::close_rel;
 
 LpStatus expected_status(const MipResult& g) {
   switch (g.status) {
@@ -75,10 +73,10 @@ TEST(LpRandom, AgreesWithGlpkOn250SeededLps) {
     ++seen[st];
     if (lp.num_rows() >= 200) ++sparse;
     if (st == LpStatus::optimal) {
-      EXPECT_TRUE(close(solver.objective(), ref.objective)) << solver.objective() << " vs GLPK " << ref.objective;
+      EXPECT_TRUE(close_rel(solver.objective(), ref.objective)) << solver.objective() << " vs GLPK " << ref.objective;
       std::vector<double> x(solver.x().begin(), solver.x().end());
       EXPECT_LE(lp.max_violation(x), 1e-6);
-      EXPECT_TRUE(close(lp.objective(x), solver.objective()));
+      EXPECT_TRUE(close_rel(lp.objective(x), solver.objective()));
     }
   }
   // The mix really covers every outcome and both factorisations.
@@ -107,7 +105,7 @@ TEST(LpRandom, FactorisationChoiceDoesNotChangeAnswers) {
     SCOPED_TRACE(std::string("case ").append(std::to_string(k)));
     ASSERT_EQ(to_string(ra), std::string(to_string(rb)));
     if (ra == LpStatus::optimal) {
-      EXPECT_TRUE(close(sa.objective(), sb.objective()));
+      EXPECT_TRUE(close_rel(sa.objective(), sb.objective()));
     }
   }
 }
@@ -123,7 +121,7 @@ TEST(LpRandom, IterationAndTimeLimitsAreReported) {
   EXPECT_EQ(t.solve(0.0), LpStatus::time_limit);
   // And the stopped solver finishes from where it stopped.
   EXPECT_EQ(t.solve(), LpStatus::optimal);
-  EXPECT_TRUE(close(t.objective(), glpk_solve_lp(lp).objective));
+  EXPECT_TRUE(close_rel(t.objective(), glpk_solve_lp(lp).objective));
 }
 
 }  // namespace

@@ -18,9 +18,7 @@ namespace {
 using testing::LpFlavour;
 using testing::random_lp;
 
-bool close(double a, double b, double rel = 1e-7) {
-  return std::abs(a - b) <= rel * std::max({1.0, std::abs(a), std::abs(b)});
-}
+using testing::close_rel;
 
 // Solves `lp` cold in a fresh solver and with GLPK; the two must agree, and
 // `warm` (already solved) must agree with them.
@@ -33,8 +31,8 @@ void expect_same_as_cold(const LpSolver& warm, LpStatus warm_status, const std::
   ASSERT_EQ(std::string(to_string(warm_status)), to_string(cs));
   if (cs == LpStatus::optimal) {
     ASSERT_EQ(g.status, MipStatus::optimal);
-    EXPECT_TRUE(close(warm.objective(), cold.objective())) << warm.objective() << " vs " << cold.objective();
-    EXPECT_TRUE(close(warm.objective(), g.objective)) << warm.objective() << " vs GLPK " << g.objective;
+    EXPECT_TRUE(close_rel(warm.objective(), cold.objective())) << warm.objective() << " vs " << cold.objective();
+    EXPECT_TRUE(close_rel(warm.objective(), g.objective)) << warm.objective() << " vs GLPK " << g.objective;
     std::vector<double> x(warm.x().begin(), warm.x().end());
     EXPECT_LE(lp.max_violation(x), 1e-6);
   } else if (cs == LpStatus::infeasible) {
@@ -116,7 +114,7 @@ TEST(LpWarm, AddedAndRemovedRowsAgreeWithColdSolves) {
     s.remove_rows(added);
     ASSERT_EQ(s.num_rows(), rows0);
     ASSERT_EQ(s.solve(), LpStatus::optimal);
-    EXPECT_TRUE(close(s.objective(), original));
+    EXPECT_TRUE(close_rel(s.objective(), original));
   }
   EXPECT_GE(checked, 60);
 }
@@ -177,14 +175,14 @@ TEST(LpWarm, InstalledBasisIsReusedOrRepaired) {
     b.set_basis(a.basis());
     ASSERT_EQ(b.solve(), LpStatus::optimal);
     EXPECT_EQ(b.last_iterations(), 0);
-    EXPECT_TRUE(close(a.objective(), b.objective()));
+    EXPECT_TRUE(close_rel(a.objective(), b.objective()));
     // Every column basic: too many; the solver keeps an independent subset.
     LpBasis all = a.basis();
     std::fill(all.cols.begin(), all.cols.end(), VarStatus::basic);
     LpSolver c(lp);
     c.set_basis(all);
     ASSERT_EQ(c.solve(), LpStatus::optimal);
-    EXPECT_TRUE(close(a.objective(), c.objective()));
+    EXPECT_TRUE(close_rel(a.objective(), c.objective()));
   }
 }
 
@@ -252,7 +250,7 @@ TEST(LpWarm, InstalledBasisKeepsItsEdgeWeights) {
     c.set_basis(b);
     EXPECT_EQ(c.basis().weights, b.weights);
     ASSERT_EQ(c.solve(), LpStatus::optimal);
-    EXPECT_TRUE(close(a.objective(), c.objective()));
+    EXPECT_TRUE(close_rel(a.objective(), c.objective()));
     if (k == 19) {
       EXPECT_GT(not_one, 0);  // the weights are not the slack basis' all-ones
     }
@@ -394,7 +392,7 @@ TEST(LpWarm, ObjectiveCutoffStopsWithAValidBound) {
         ++cut;
       } else {
         ASSERT_EQ(st, LpStatus::optimal) << "LP " << k << (below ? " (cutoff below)" : " (cutoff above)");
-        EXPECT_TRUE(close(s.objective(), z)) << "LP " << k;
+        EXPECT_TRUE(close_rel(s.objective(), z)) << "LP " << k;
         solved += !below;
       }
     }

@@ -12,6 +12,12 @@
 
 namespace exsched::mip::testing {
 
+/// |a - b| within `rel` of the larger magnitude (at least 1): how the LP tests
+/// compare objectives and values between solvers.
+inline bool close_rel(double a, double b, double rel = 1e-7) {
+  return std::abs(a - b) <= rel * std::max({1.0, std::abs(a), std::abs(b)});
+}
+
 enum class LpFlavour {
   general,     // mixed bounds, real data
   degenerate,  // small integer data, many rows tight at x0: heavy degeneracy

@@ -7,17 +7,13 @@
 #include <cstdio>
 #include <map>
 
+#include "building_lookup.hpp"
+
 namespace exsched::office {
 namespace {
 
-const Building& B() { return default_building(); }
-
-SiteId site_named(const std::string& n) {
-  for (std::size_t i = 0; i < B().sites().size(); ++i)
-    if (B().sites()[i].name == n) return site_id(i);
-  ADD_FAILURE() << "no site " << n;
-  return SiteId{};
-}
+using testing::B;
+using testing::site_named;
 
 TEST(Building, SizesMatchThePaper) {
   EXPECT_EQ(B().doors().size(), 203u);  // Section 6.1: "a total of 203 doors"

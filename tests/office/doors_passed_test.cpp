@@ -7,26 +7,15 @@
 
 #include "exsched/problem/check.hpp"
 #include "exsched/problem/office/interval_problem.hpp"
+#include "building_lookup.hpp"
 #include "office_test_util.hpp"
 
 namespace exsched::office {
 namespace {
 
-const Building& B() { return default_building(); }
-
-DoorId door_named(const std::string& n) {
-  for (std::size_t i = 0; i < B().doors().size(); ++i)
-    if (B().doors()[i].name == n) return door_id(i);
-  ADD_FAILURE() << "no door " << n;
-  return DoorId{};
-}
-
-HallwayId hallway_named(const std::string& n) {
-  for (std::size_t i = 0; i < B().hallways().size(); ++i)
-    if (B().hallways()[i].name == n) return hallway_id(i);
-  ADD_FAILURE() << "no hallway " << n;
-  return HallwayId{};
-}
+using testing::B;
+using testing::door_named;
+using testing::hallway_named;
 
 std::string two(int k) {
   char buf[8];

@@ -8,11 +8,12 @@
 
 #include "exsched/problem/check.hpp"
 #include "office_test_util.hpp"
+#include "building_lookup.hpp"
 
 namespace exsched::office {
 namespace {
 
-const Building& B() { return default_building(); }
+using testing::B;
 
 IntervalSpec spec_with(const DoorOpenModel& model, std::uint64_t seed, Time t0 = 0.0) {
   std::mt19937_64 rng(seed);

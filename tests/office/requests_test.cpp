@@ -1,6 +1,8 @@
 // Request draws, the exact joint-feasibility test (against brute force over
 // all orders), and the 500-request test of Section 6.3.2.
 #include "exsched/problem/office/requests.hpp"
+#include "office_test_util.hpp"
+#include "building_lookup.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +12,7 @@
 namespace exsched::office {
 namespace {
 
-const Building& B() { return default_building(); }
+using testing::B;
 
 // All orders, each request as early as possible: written apart from the DP.
 bool brute_force_feasible(const std::vector<Request>& r, SiteId start, SiteId end, Time length) {

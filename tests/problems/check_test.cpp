@@ -7,51 +7,20 @@
 #include <cmath>
 #include <limits>
 
+#include "line_problem.hpp"
+
 namespace exsched {
 namespace {
 
-// Sites on a line: H(0) -- A(10) -- B(20); travel = |x difference|.
-// Robot H -> H over [0, 100]. Visits:
-//   req   : required point at A, duration 2, window [10, 30], reward 1 - t/100 (piecewise)
-//   hall  : optional traversal A -> B, duration 10, reward 3, mutex 0
-//   llah  : optional traversal B -> A, duration 10, reward 3, mutex 0
-//   late  : optional point at B, window [0, 15], reward 5
-Problem make() {
-  Problem p;
-  p.name = "checker";
-  p.sites = {{"H", 0, 0}, {"A", 10, 0}, {"B", 20, 0}};
-  TravelSpec spec;
-  spec.kind = TravelSpec::Kind::euclidean;
-  spec.decimals = -1;
-  p.travel = std::make_shared<Travel>(make_travel(p.sites, spec));
-  p.robots = {Robot{"r", SiteId{0}, SiteId{0}, 0, 100}};
-  auto visit = [](std::string n, int from, int to, double dur, double o, double c, Reward r, bool req,
-                  int mutex) {
-    Visit v;
-    v.name = std::move(n);
-    v.from = SiteId{from};
-    v.to = SiteId{to};
-    v.duration = dur;
-    v.window_open = o;
-    v.window_close = c;
-    v.reward = std::move(r);
-    v.required = req;
-    v.mutex = mutex;
-    return v;
-  };
-  p.visits = {visit("req", 1, 1, 2, 10, 30, Reward::piecewise({{0, 1}, {100, 0}}), true, -1),
-              visit("hall", 1, 2, 10, 0, 100, Reward::constant(3), false, 0),
-              visit("llah", 2, 1, 10, 0, 100, Reward::constant(3), false, 0),
-              visit("late", 2, 2, 0, 0, 15, Reward::constant(5), false, -1)};
-  p.objectives = Problem::paper_objectives();
-  p.objectives.push_back({ObjectiveKind::travel_time, "travel"});
-  validate(p);
-  return p;
-}
+// The line problem (line_problem.hpp) with one robot H -> H over [0, 100].
+Problem make() { return testing::line_problem("checker", {Robot{"r", SiteId{0}, SiteId{0}, 0, 100}}); }
 
 Schedule sched(std::initializer_list<ScheduledVisit> v) { return Schedule{{Route{v}}}; }
 
-constexpr VisitId kReq{0}, kHall{1}, kLlah{2}, kLate{3};
+using testing::kHall;
+using testing::kLate;
+using testing::kLlah;
+using testing::kReq;
 
 TEST(Check, AcceptsValidScheduleAndRecomputesObjectives) {
   const Problem p = make();

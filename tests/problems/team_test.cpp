@@ -7,50 +7,21 @@
 
 #include "exsched/problem/check.hpp"
 #include "exsched/problem/formats.hpp"
+#include "line_problem.hpp"
 
 namespace exsched {
 namespace {
 
-// Sites on a line: H(0) -- A(10) -- B(20); travel = |x difference|.
-// Robot r1: H -> H over [0, 100]; robot r2: B -> B over [0, 60] (its own
-// start, end and interval). Visits:
-//   req   : required point at A, duration 2, window [10, 30], reward 1 - t/100
-//   hall  : optional traversal A -> B, duration 10, reward 3, mutex 0
-//   llah  : optional traversal B -> A, duration 10, reward 3, mutex 0
-//   late  : optional point at B, window [0, 15], reward 5
+// The line problem (line_problem.hpp) with two robots: r1 H -> H over
+// [0, 100]; r2 B -> B over [0, 60] (its own start, end and interval).
 Problem team() {
-  Problem p;
-  p.name = "team";
-  p.sites = {{"H", 0, 0}, {"A", 10, 0}, {"B", 20, 0}};
-  TravelSpec spec;
-  spec.kind = TravelSpec::Kind::euclidean;
-  spec.decimals = -1;
-  p.travel = std::make_shared<Travel>(make_travel(p.sites, spec));
-  p.robots = {Robot{"r1", SiteId{0}, SiteId{0}, 0, 100}, Robot{"r2", SiteId{2}, SiteId{2}, 0, 60}};
-  auto visit = [](std::string n, int from, int to, double dur, double o, double c, Reward r, bool req, int mutex) {
-    Visit v;
-    v.name = std::move(n);
-    v.from = SiteId{from};
-    v.to = SiteId{to};
-    v.duration = dur;
-    v.window_open = o;
-    v.window_close = c;
-    v.reward = std::move(r);
-    v.required = req;
-    v.mutex = mutex;
-    return v;
-  };
-  p.visits = {visit("req", 1, 1, 2, 10, 30, Reward::piecewise({{0, 1}, {100, 0}}), true, -1),
-              visit("hall", 1, 2, 10, 0, 100, Reward::constant(3), false, 0),
-              visit("llah", 2, 1, 10, 0, 100, Reward::constant(3), false, 0),
-              visit("late", 2, 2, 0, 0, 15, Reward::constant(5), false, -1)};
-  p.objectives = Problem::paper_objectives();
-  p.objectives.push_back({ObjectiveKind::travel_time, "travel"});
-  validate(p);
-  return p;
+  return testing::line_problem("team", {Robot{"r1", SiteId{0}, SiteId{0}, 0, 100}, Robot{"r2", SiteId{2}, SiteId{2}, 0, 60}});
 }
 
-constexpr VisitId kReq{0}, kHall{1}, kLlah{2}, kLate{3};
+using testing::kHall;
+using testing::kLate;
+using testing::kLlah;
+using testing::kReq;
 
 Schedule two(std::initializer_list<ScheduledVisit> a, std::initializer_list<ScheduledVisit> b) {
   return Schedule{{Route{a}, Route{b}}};

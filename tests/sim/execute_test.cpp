@@ -12,28 +12,17 @@
 
 #include "exsched/problem/check.hpp"
 #include "exsched/problem/office/interval_problem.hpp"
+#include "building_lookup.hpp"
 
 namespace exsched::sim {
 namespace {
 
+using testing::B;
+using testing::door_named;
+using testing::hallway_named;
+
 using office::DoorId;
 using office::DoorTruth;
-
-const office::Building& B() { return office::default_building(); }
-
-DoorId door_named(const std::string& n) {
-  for (std::size_t i = 0; i < B().doors().size(); ++i)
-    if (B().doors()[i].name == n) return office::door_id(i);
-  ADD_FAILURE() << "no door " << n;
-  return DoorId{};
-}
-
-office::HallwayId hallway_named(const std::string& n) {
-  for (std::size_t i = 0; i < B().hallways().size(); ++i)
-    if (B().hallways()[i].name == n) return office::hallway_id(i);
-  ADD_FAILURE() << "no hallway " << n;
-  return office::HallwayId{};
-}
 
 // Eq. 3 with sigma huge is exactly 1 (exp(-tiny) rounds to 1.0): always open.
 // With mu a million minutes away it is exactly 0: always closed. So every

@@ -11,18 +11,13 @@
 #include "exsched/problem/office/interval_problem.hpp"
 #include "exsched/sim/execute.hpp"
 #include "exsched/sim/simulate.hpp"
+#include "building_lookup.hpp"
 
 namespace exsched::sim {
 namespace {
 
-const office::Building& B() { return office::default_building(); }
-
-office::DoorId door_named(const std::string& n) {
-  for (std::size_t i = 0; i < B().doors().size(); ++i)
-    if (B().doors()[i].name == n) return office::door_id(i);
-  ADD_FAILURE() << "no door " << n;
-  return office::DoorId{};
-}
+using testing::B;
+using testing::door_named;
 
 TEST(TeamSimulation, EveryRobotsPassesReachTheLearner) {
   // Two robots, one delivery each, on different floors (D8-05 and D7-01):

@@ -30,13 +30,13 @@
 namespace exsched {
 namespace {
 
-struct Instance {
+struct ContractInstance {
   std::string name;
   Problem problem;
 };
 
-std::vector<Instance> contract_instances() {
-  std::vector<Instance> out;
+std::vector<ContractInstance> contract_instances() {
+  std::vector<ContractInstance> out;
   out.push_back({"optw-file", read_problem(exsched::testing::source_path("tests/data/good/tiny-solomon.txt").string())});
   OfficeParams op;
   op.seed = 3;
@@ -77,7 +77,7 @@ class Contract : public ::testing::TestWithParam<std::string> {};
 TEST(ContractInstances, CoverWhatTheContractPromises) {
   const auto set = contract_instances();
   bool mutex = false, traversal = false, shortcut = false, time_dependent = false, requests = false;
-  for (const Instance& in : set) {
+  for (const ContractInstance& in : set) {
     for (const Visit& v : in.problem.visits) {
       mutex = mutex || v.mutex >= 0;
       traversal = traversal || v.from != v.to;
@@ -93,7 +93,7 @@ TEST_P(Contract, ValidCheckedDeterministicAndBounded) {
   const std::string name = GetParam();
   auto solver = make_solver(name);
   int solved = 0;
-  for (const Instance& in : contract_instances()) {
+  for (const ContractInstance& in : contract_instances()) {
     SCOPED_TRACE(name + " on " + in.name);
     SolveOptions o;
     o.seed = 7;
@@ -121,7 +121,8 @@ TEST_P(Contract, ValidCheckedDeterministicAndBounded) {
       else EXPECT_LE(*a.bound, a.objective[k] + 1e-6);
     }
     const Result b = solver->solve(in.problem, o);
-    EXPECT_EQ(b.status, a.status);
+    EXPECT_EQ(b.status, a.status) << to_string(a.status) << ": " << a.message << " / " << to_string(b.status) << ": "
+                                  << b.message;
     EXPECT_EQ(b.schedule, a.schedule) << "same seed, same node limit: the same schedule";
   }
   EXPECT_GE(solved, 4) << name << " must solve most of the contract's instances";
@@ -137,10 +138,10 @@ TEST_P(Contract, TeamsAreValidOrUnsupported) {
   OptwRandomParams orp;
   orp.visits = 25;
   orp.seed = 5;
-  const std::vector<Instance> files = {
+  const std::vector<ContractInstance> files = {
       {"optw-file", read_problem(exsched::testing::source_path("tests/data/good/tiny-solomon.txt").string())},
       {"optw-random", generate_optw_random(orp)}};
-  for (const Instance& in : files)
+  for (const ContractInstance& in : files)
     for (std::size_t m = 2; m <= 4; ++m) {
       SCOPED_TRACE(name + " on " + in.name + " with " + std::to_string(m) + " robots");
       const Problem p = with_robots(in.problem, m, in.name);

@@ -1,6 +1,7 @@
 #pragma once
-// What the files of the gap model (gap_model.cpp and the gap_*.cpp that
-// build, split, encode and decode it) share: the time tolerance.
+// What the files of the models (gap_model.cpp, the gap_*.cpp that build,
+// split, encode and decode it, and the request models) share: the time
+// tolerance.
 namespace exsched::mip::detail {
 
 // Times are sums of rounded doubles; comparisons allow this much.

@@ -4,11 +4,12 @@
 #include <cmath>
 
 #include "exsched/mip/gap_model.hpp"
+#include "gap_model_detail.hpp"
 
 namespace exsched::mip {
 
 namespace {
-constexpr double kTimeEps = 1e-9;
+using detail::kTimeEps;
 constexpr int kSegmentPriority = 2;  // as visit variables: they decide the objective
 
 }  // namespace

@@ -5,10 +5,12 @@
 #include <cmath>
 #include <numeric>
 
+#include "gap_model_detail.hpp"
+
 namespace exsched::mip {
 
 namespace {
-constexpr double kTimeEps = 1e-9;
+using detail::kTimeEps;
 }
 
 RequestModel::RequestModel(const Problem& p, std::vector<RequestItem> items) : p_(&p), items_(std::move(items)) {

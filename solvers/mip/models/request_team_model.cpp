@@ -4,11 +4,12 @@
 #include <numeric>
 
 #include "exsched/mip/request_model.hpp"
+#include "gap_model_detail.hpp"
 
 namespace exsched::mip {
 
 namespace {
-constexpr double kTimeEps = 1e-9;
+using detail::kTimeEps;
 }
 
 void RequestModel::build_team() {
