@@ -17,6 +17,11 @@
 // only when at least kSetupPerCopy times its duration is left; otherwise the
 // result is time_limit without a solution (the caller keeps the primal
 // start) and a message that says CBC was not started.
+//
+// Between two events CBC can run for a while (0.67 s past a 10 s limit on
+// optw/solomon/r112, under load 9), so the handlers' deadline is
+// kDeadlineShare of the limit: the rest covers the stretch to the next event
+// and the clean-up, inside the runner's 1.05 x limit + 50 ms.
 #include <CbcEventHandler.hpp>
 #include <CbcModel.hpp>
 #include <CbcSolver.hpp>
@@ -96,6 +101,7 @@ class CbcDeadline final : public CbcEventHandler {
 };
 
 constexpr double kSetupPerCopy = 9.0;
+constexpr double kDeadlineShare = 0.97;
 
 double seconds(SteadyClock::duration d) { return std::chrono::duration<double>(d).count(); }
 
@@ -109,7 +115,7 @@ MipResult cbc_solve_mip(const MipModel& model, const ReferenceOptions& options) 
   Watch watch;
   if (std::isfinite(options.time_limit_s))
     watch.end = t0 + std::chrono::duration_cast<SteadyClock::duration>(
-                         std::chrono::duration<double>(std::max(options.time_limit_s, 0.0)));
+                         std::chrono::duration<double>(kDeadlineShare * std::max(options.time_limit_s, 0.0)));
   MipResult r;
   const LpModel& lp = model.lp;
   const int n = lp.num_cols(), m = lp.num_rows();
