@@ -34,6 +34,12 @@ if(EXSCHED_SANITIZE)
   # compiles its test cases at -O0, where compiling them costs more than
   # running them.
   add_compile_options(-O1)
+  # Line tables are what the sanitizers' reports need (file and line in
+  # every frame); full debug information cost 15% more compile time (a
+  # hill-climb batch: 7.4 against 6.3 CPU s) and larger objects to link.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    add_compile_options(-gline-tables-only)
+  endif()
 endif()
 
 find_package(Threads REQUIRED)
