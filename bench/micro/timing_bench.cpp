@@ -3,8 +3,10 @@
 // has seen 400 observations). Target: at most 5 ms per interval.
 #include <benchmark/benchmark.h>
 
+#include <map>
 #include <memory>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "exsched/problem/office/interval_problem.hpp"
@@ -70,29 +72,39 @@ const std::vector<TimedInterval>& intervals() {
   return built;
 }
 
-// Arg 0: exact Hessian; 1: limited-memory (L-BFGS).
+double stat(const std::map<std::string, double>& m, const std::string& k) {
+  const auto it = m.find(k);
+  return it == m.end() ? 0.0 : it->second;
+}
+
+// As the pipeline calls the retimer: the requests' route, then every gap's
+// tour in one call. Arg 0: exact Hessian; 1: limited-memory (L-BFGS).
 void BM_RouteTimingOfficeInterval(benchmark::State& state) {
   timing::RetimeSettings settings;
   settings.timing.hessian = state.range(0) == 0 ? timing::Hessian::exact : timing::Hessian::limited_memory;
   const auto& all = intervals();
+  std::vector<std::vector<RetimeJob>> gap_jobs;
+  for (const TimedInterval& ti : all) {
+    std::vector<RetimeJob>& jobs = gap_jobs.emplace_back();
+    for (std::size_t k = 0; k < ti.gaps.size(); ++k) jobs.push_back({&ti.gaps[k], &ti.tours[k], {}});
+  }
   std::size_t i = 0;
   double routes = 0, runs = 0, iterations = 0, replaced = 0, gain = 0, failures = 0, n = 0;
   for (auto _ : state) {
-    const TimedInterval& ti = all[i++ % all.size()];
+    const std::size_t at = i++ % all.size();
+    const TimedInterval& ti = all[at];
     const RetimeOutcome r = timing::retime_route(ti.problem, ti.requests, {}, settings);
-    double g = r.gain, runs_here = r.stats.count("retime_runs") ? r.stats.at("retime_runs") : 0.0;
-    double it = r.stats.count("retime_iterations") ? r.stats.at("retime_iterations") : 0.0;
-    double fails = r.fell_back ? 1 : 0, rep = r.replaced ? 1 : 0;
-    for (std::size_t k = 0; k < ti.gaps.size(); ++k) {
-      const RetimeOutcome o = timing::retime_route(ti.gaps[k], ti.tours[k], {}, settings);
+    const RetimeBatch b = timing::retime_routes(gap_jobs[at], settings);
+    double g = r.gain, rep = r.replaced ? 1 : 0, fails = r.fell_back ? 1 : 0;
+    for (const RetimeOutcome& o : b.routes) {
       g += o.gain;
-      rep += o.replaced;
-      fails += o.fell_back;
-      if (o.stats.count("retime_runs")) runs_here += o.stats.at("retime_runs"), it += o.stats.at("retime_iterations");
+      rep += o.replaced ? 1 : 0;
+      fails += o.fell_back ? 1 : 0;
     }
-    benchmark::DoNotOptimize(g);
     routes += 1.0 + static_cast<double>(ti.gaps.size());
-    runs += runs_here, iterations += it, replaced += rep, gain += g, failures += fails, ++n;
+    runs += stat(r.stats, "retime_runs") + stat(b.stats, "retime_runs");
+    iterations += stat(r.stats, "retime_iterations") + stat(b.stats, "retime_iterations");
+    replaced += rep, gain += g, failures += fails, ++n;
   }
   state.counters["routes"] = routes / n;
   state.counters["ipopt_runs"] = runs / n;
@@ -101,6 +113,6 @@ void BM_RouteTimingOfficeInterval(benchmark::State& state) {
   state.counters["fell_back"] = failures / n;
   state.counters["gain"] = gain / n;
 }
-BENCHMARK(BM_RouteTimingOfficeInterval)->ArgName("lbfgs")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RouteTimingOfficeInterval)->ArgName("lbfgs")->Arg(0)->Arg(1)->Iterations(60)->Unit(benchmark::kMillisecond);
 
 }  // namespace

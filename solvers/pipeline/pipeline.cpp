@@ -76,11 +76,14 @@ std::vector<std::string> retime_values(const Collaborators& c, const std::string
   return v;
 }
 
-void add_stats(Result& res, const RetimeOutcome& o, const std::string& prefix) {
-  for (const auto& [k, v] : o.stats) res.stats[prefix + k] += v;
-  res.stats[prefix + "retime_replaced"] += o.replaced ? 1 : 0;
-  res.stats[prefix + "retime_fell_back"] += o.fell_back ? 1 : 0;
-  res.stats[prefix + "retime_gain"] += o.gain;
+void add_stats(Result& res, const RetimeBatch& b, const std::string& prefix) {
+  for (const auto& [k, v] : b.stats) res.stats[prefix + k] += v;
+  for (const RetimeOutcome& o : b.routes) {
+    for (const auto& [k, v] : o.stats) res.stats[prefix + k] += v;
+    res.stats[prefix + "retime_replaced"] += o.replaced ? 1 : 0;
+    res.stats[prefix + "retime_fell_back"] += o.fell_back ? 1 : 0;
+    res.stats[prefix + "retime_gain"] += o.gain;
+  }
 }
 
 class Pipeline final : public Solver {
@@ -139,19 +142,28 @@ class Pipeline final : public Solver {
       gap_opt.time_limit_s = deadline.remaining_s();
       r = gap_->solve(p, gap_opt);
       // Each robot's route on its own: one robot's times do not constrain another's.
-      if (const Retimer* rt = retimer(po.retime); rt && has_schedule(r))
+      if (const Retimer* rt = retimer(po.retime); rt && has_schedule(r)) {
+        std::vector<Problem> solos;
+        solos.reserve(r.schedule.routes.size());  // the jobs point into it
+        std::vector<RetimeJob> jobs;
+        std::vector<std::size_t> robot;
         for (std::size_t k = 0; k < r.schedule.routes.size(); ++k) {
           if (p.robots.size() > 1 && r.schedule.routes[k].visits.empty()) continue;
-          const RetimeOutcome o = p.robots.size() == 1 ? rt->run(p, r.schedule.routes[k], {}, &deadline)
-                                                       : rt->run(solo(p, k), r.schedule.routes[k], {}, &deadline);
-          add_stats(r, o, "");
-          if (o.replaced) {
-            r.schedule.routes[k] = o.route;
+          const Problem* q = &p;
+          if (p.robots.size() > 1) q = &solos.emplace_back(solo(p, k));
+          jobs.push_back({q, &r.schedule.routes[k], {}});
+          robot.push_back(k);
+        }
+        RetimeBatch b = rt->run(jobs, &deadline);
+        add_stats(r, b, "");
+        for (std::size_t j = 0; j < jobs.size(); ++j)
+          if (b.routes[j].replaced) {
+            r.schedule.routes[robot[j]] = std::move(b.routes[j].route);
             r.objective = evaluate_objectives(p, r.schedule);
             if (r.status == Status::optimal) r.status = Status::feasible;  // the proof was for other times
             r.bound.reset();
           }
-        }
+      }
     } else {
       r.status = Status::feasible;
       r.schedule.routes.assign(p.robots.size(), Route{});
@@ -185,14 +197,25 @@ class Pipeline final : public Solver {
     std::vector<std::vector<ScheduledVisit>> requests = routes_by_robot(er, p.robots.size());
     // ... or, in the same order, at the times that maximise their reward there
     // (per robot, each robot's requests as that robot's route).
-    if (const Retimer* rt = retimer(po.request_timing); rt && !er.route.empty())
+    if (const Retimer* rt = retimer(po.request_timing); rt && !er.route.empty()) {
+      std::vector<Problem> solos;
+      solos.reserve(requests.size());  // the jobs point into them
+      std::vector<Route> routes;
+      routes.reserve(requests.size());
+      std::vector<RetimeJob> jobs;
+      std::vector<std::size_t> robot;
       for (std::size_t r = 0; r < requests.size(); ++r) {
         if (requests[r].empty() && p.robots.size() > 1) continue;
-        const RetimeOutcome o = p.robots.size() == 1 ? rt->run(p, Route{requests[r]}, rr.windows, &deadline)
-                                                     : rt->run(solo(p, r), Route{requests[r]}, rr.windows, &deadline);
-        add_stats(res, o, "request_");
-        if (o.replaced) requests[r] = o.route.visits;
+        const Problem* q = &p;
+        if (p.robots.size() > 1) q = &solos.emplace_back(solo(p, r));
+        jobs.push_back({q, &routes.emplace_back(Route{requests[r]}), rr.windows});
+        robot.push_back(r);
       }
+      const RetimeBatch b = rt->run(jobs, &deadline);
+      add_stats(res, b, "request_");
+      for (std::size_t j = 0; j < jobs.size(); ++j)
+        if (b.routes[j].replaced) requests[robot[j]] = b.routes[j].route.visits;
+    }
     res.stats["request_orders_explored"] = static_cast<double>(er.orders);
     res.stats["request_nodes"] = static_cast<double>(er.nodes + rr.nodes);
     if (er.route.empty()) {
@@ -222,6 +245,16 @@ class Pipeline final : public Solver {
     // tasks[r][k]: what robot r does in its gap k (before its request k).
     std::vector<std::vector<std::vector<ScheduledVisit>>> tasks_in(requests.size());
     for (std::size_t r = 0; r < requests.size(); ++r) tasks_in[r].resize(requests[r].size() + 1);
+    // Each gap's tour: its gap, its problem and the tour (retimed after the
+    // last gap, all in one retimer call: a tour's times change neither the
+    // visits it uses nor the later gaps).
+    struct Tour {
+      std::size_t gap;
+      GapProblem gp;
+      Route route;
+      bool alone;  // the backend returned one route (the only case retimed)
+    };
+    std::vector<Tour> tours;
     double tasks = 0;
     for (std::size_t k = 0; k < gaps.size(); ++k) {
       double gap_tasks = 0;
@@ -229,23 +262,17 @@ class Pipeline final : public Solver {
         res.status = Status::time_limit;
         res.message = "time limit reached before gap " + std::to_string(k);
       } else if (gap_) {
-        const GapProblem gp = make_gap_problem(p, gaps[k], used);
+        GapProblem gp = make_gap_problem(p, gaps[k], used);
         if (!gp.problem.visits.empty()) {
           gap_opt.seed = gap_seed(opt.seed, k);
           gap_opt.time_limit_s = deadline.remaining_s() / static_cast<double>(gaps.size() - k);
           Result g = gap_->solve(gp.problem, gap_opt);
-          if (const Retimer* rt = retimer(po.retime); rt && has_schedule(g) && g.schedule.routes.size() == 1) {
-            const RetimeOutcome o = rt->run(gp.problem, g.schedule.routes[0], {}, &deadline);
-            add_stats(res, o, "");
-            if (o.replaced) g.schedule.routes[0] = o.route;
-          }
           if (has_schedule(g) && !g.schedule.routes.empty()) {
             for (const ScheduledVisit& sv : g.schedule.routes[0].visits) {
-              const VisitId parent = gp.parent[idx(sv.visit)];
-              tasks_in[gaps[k].robot][gaps[k].index].push_back({parent, sv.start});
-              used.take(p, parent);
+              used.take(p, gp.parent[idx(sv.visit)]);
               ++gap_tasks;
             }
+            tours.push_back({k, std::move(gp), std::move(g.schedule.routes[0]), g.schedule.routes.size() == 1});
             if ((g.status == Status::time_limit || g.status == Status::node_limit) &&
                 res.status == Status::feasible)
               res.status = g.status;
@@ -258,6 +285,21 @@ class Pipeline final : public Solver {
       res.stats["gap" + std::to_string(k) + "_tasks"] = gap_tasks;
       tasks += gap_tasks;
     }
+    if (const Retimer* rt = retimer(po.retime)) {
+      std::vector<RetimeJob> jobs;
+      std::vector<Tour*> of;
+      for (Tour& t : tours)
+        if (t.alone) jobs.push_back({&t.gp.problem, &t.route, {}}), of.push_back(&t);
+      if (!jobs.empty()) {
+        RetimeBatch b = rt->run(jobs, &deadline);
+        add_stats(res, b, "");
+        for (std::size_t j = 0; j < jobs.size(); ++j)
+          if (b.routes[j].replaced) of[j]->route = std::move(b.routes[j].route);
+      }
+    }
+    for (const Tour& t : tours)
+      for (const ScheduledVisit& sv : t.route.visits)
+        tasks_in[gaps[t.gap].robot][gaps[t.gap].index].push_back({t.gp.parent[idx(sv.visit)], sv.start});
     res.stats["gaps"] = static_cast<double>(gaps.size());
     res.stats["tasks"] = tasks;
     res.schedule.routes.assign(requests.size(), Route{});

@@ -1,6 +1,7 @@
-// The route timing NLP as an Ipopt TNLP: n start times, n - 1 linear
-// separation constraints (a sparse Jacobian of 2 (n - 1) constant entries),
-// a separable objective (a diagonal Hessian), exact derivatives.
+// The route timing NLP as an Ipopt TNLP, several routes (or starts) side by
+// side: per block of n start times, n - 1 linear separation constraints (a
+// sparse Jacobian of 2 (n - 1) constant entries); a separable objective (a
+// diagonal Hessian), exact derivatives.
 #include "ipopt_nlp.hpp"
 
 #include <IpIpoptApplication.hpp>
@@ -20,14 +21,25 @@ using Ipopt::Number;
 
 constexpr double kIpoptInf = 2e19;  // beyond Ipopt's nlp_upper_bound_inf (1e19): no bound
 
-class RouteNlp final : public Ipopt::TNLP {
+// The blocks flattened: variable i is a start time with its bounds and
+// reward; constraint j is x[first[j] + 1] - x[first[j]] >= sep[j].
+class StackedNlp final : public Ipopt::TNLP {
  public:
-  RouteNlp(std::span<const TimedStep> steps, bool inject_nan) : steps_(steps), nan_(inject_nan) {}
-  void set_start(std::span<const Time> x0) { x0_ = x0; }
+  StackedNlp(std::span<const IpoptBlock> blocks, bool inject_nan) : nan_(inject_nan) {
+    for (const IpoptBlock& b : blocks) {
+      const std::size_t base = steps_.size();
+      for (std::size_t i = 0; i < b.steps.size(); ++i) {
+        steps_.push_back(&b.steps[i]);
+        x0_.push_back(b.x0[i]);
+        if (i + 1 < b.steps.size()) first_.push_back(static_cast<Index>(base + i));
+      }
+      size_.push_back(b.steps.size());
+    }
+  }
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag, IndexStyleEnum& style) override {
     n = static_cast<Index>(steps_.size());
-    m = n - 1;
+    m = static_cast<Index>(first_.size());
     nnz_jac_g = 2 * m;
     nnz_h_lag = n;
     style = C_STYLE;
@@ -36,18 +48,19 @@ class RouteNlp final : public Ipopt::TNLP {
 
   bool get_bounds_info(Index n, Number* x_l, Number* x_u, Index m, Number* g_l, Number* g_u) override {
     for (Index i = 0; i < n; ++i) {
-      x_l[i] = std::isfinite(steps_[i].lo) ? steps_[i].lo : -kIpoptInf;
-      x_u[i] = std::isfinite(steps_[i].hi) ? steps_[i].hi : kIpoptInf;
+      const TimedStep& s = *steps_[static_cast<std::size_t>(i)];
+      x_l[i] = std::isfinite(s.lo) ? s.lo : -kIpoptInf;
+      x_u[i] = std::isfinite(s.hi) ? s.hi : kIpoptInf;
     }
     for (Index j = 0; j < m; ++j) {
-      g_l[j] = steps_[j].sep;
+      g_l[j] = steps_[static_cast<std::size_t>(first_[static_cast<std::size_t>(j)])]->sep;
       g_u[j] = kIpoptInf;
     }
     return true;
   }
 
   bool get_starting_point(Index n, bool, Number* x, bool, Number*, Number*, Index, bool, Number*) override {
-    for (Index i = 0; i < n; ++i) x[i] = x0_[i];
+    for (Index i = 0; i < n; ++i) x[i] = x0_[static_cast<std::size_t>(i)];
     return true;
   }
 
@@ -70,17 +83,20 @@ class RouteNlp final : public Ipopt::TNLP {
     return true;
   }
 
-  bool eval_g(Index n, const Number* x, bool, Index m, Number* g) override {
-    (void)n;
-    for (Index j = 0; j < m; ++j) g[j] = x[j + 1] - x[j];
+  bool eval_g(Index, const Number* x, bool, Index m, Number* g) override {
+    for (Index j = 0; j < m; ++j) {
+      const Index a = first_[static_cast<std::size_t>(j)];
+      g[j] = x[a + 1] - x[a];
+    }
     return true;
   }
 
   bool eval_jac_g(Index, const Number*, bool, Index m, Index, Index* row, Index* col, Number* values) override {
     if (values == nullptr) {
       for (Index j = 0; j < m; ++j) {
-        row[2 * j] = j, col[2 * j] = j;
-        row[2 * j + 1] = j, col[2 * j + 1] = j + 1;
+        const Index a = first_[static_cast<std::size_t>(j)];
+        row[2 * j] = j, col[2 * j] = a;
+        row[2 * j + 1] = j, col[2 * j + 1] = a + 1;
       }
     } else {
       for (Index j = 0; j < m; ++j) values[2 * j] = -1.0, values[2 * j + 1] = 1.0;
@@ -106,14 +122,20 @@ class RouteNlp final : public Ipopt::TNLP {
   void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*, const Number*, Index,
                          const Number*, const Number*, Number, const Ipopt::IpoptData*,
                          Ipopt::IpoptCalculatedQuantities*) override {
-    result.assign(x, x + n);
+    result.clear();
+    if (static_cast<std::size_t>(n) != steps_.size()) return;
+    std::size_t at = 0;
+    for (const std::size_t k : size_) {
+      result.emplace_back(x + at, x + at + k);
+      at += k;
+    }
   }
 
-  std::vector<Time> result;
+  std::vector<std::vector<Time>> result;
 
  private:
   bool eval(Index i, double t, double& v, double& d1, double& d2) const {
-    const Curve* c = steps_[static_cast<std::size_t>(i)].reward;
+    const Curve* c = steps_[static_cast<std::size_t>(i)]->reward;
     if (c == nullptr) {
       v = d1 = d2 = 0.0;
       return false;
@@ -123,8 +145,10 @@ class RouteNlp final : public Ipopt::TNLP {
     return true;
   }
 
-  std::span<const TimedStep> steps_;
-  std::span<const Time> x0_;
+  std::vector<const TimedStep*> steps_;
+  std::vector<Time> x0_;
+  std::vector<Index> first_;
+  std::vector<std::size_t> size_;
   bool nan_;
 };
 
@@ -163,6 +187,9 @@ Ipopt::IpoptApplication& application() {
     a->Options()->SetNumericValue("bound_relax_factor", 0.0);  // bounds are the windows: keep them exactly
     // MUMPS's default of 1000 % extra workspace is most of the cost of a tiny factorisation.
     a->Options()->SetIntegerValue("mumps_mem_percent", 5);
+    // Iterative refinement only when the residual asks for it (Ipopt's
+    // default is at least one step): one MUMPS solve per iteration, not two.
+    a->Options()->SetIntegerValue("min_refinement_steps", 0);
     std::istringstream none;
     a->Initialize(none);
     return a;
@@ -177,46 +204,28 @@ std::mutex& ipopt_mutex() {
 
 }  // namespace
 
-struct IpoptSession::Impl {
-  std::lock_guard<std::mutex> lock{ipopt_mutex()};
-  Ipopt::SmartPtr<RouteNlp> nlp;
-  bool first = true;
-};
-
-IpoptSession::IpoptSession(std::span<const TimedStep> steps, const RouteTimingOptions& o)
-    : impl_(std::make_unique<Impl>()) {
-  impl_->nlp = new RouteNlp(steps, o.inject_nan);
+IpoptRun solve_stacked(std::span<const IpoptBlock> blocks, const RouteTimingOptions& o) {
+  IpoptRun out;
+  const std::lock_guard<std::mutex> lock(ipopt_mutex());
+  Ipopt::SmartPtr<StackedNlp> nlp = new StackedNlp(blocks, o.inject_nan);
   Ipopt::IpoptApplication& app = application();
   app.Options()->SetIntegerValue("max_iter", o.max_iter);
   app.Options()->SetNumericValue("max_cpu_time", o.max_cpu_s > 1e-6 ? o.max_cpu_s : 1e-6);
   app.Options()->SetNumericValue("tol", o.tol);
   app.Options()->SetStringValue("hessian_approximation",
                                 o.hessian == Hessian::exact ? "exact" : "limited-memory");
-}
-
-IpoptSession::~IpoptSession() = default;
-
-IpoptRun IpoptSession::run(std::span<const Time> x0) {
-  IpoptRun out;
-  RouteNlp& nlp = *impl_->nlp;
-  nlp.set_start(x0);
-  nlp.result.clear();
-  Ipopt::IpoptApplication& app = application();
   Ipopt::ApplicationReturnStatus s = Ipopt::Internal_Error;
   try {
-    const Ipopt::SmartPtr<Ipopt::TNLP> tnlp = Ipopt::GetRawPtr(impl_->nlp);
-    s = impl_->first ? app.OptimizeTNLP(tnlp) : app.ReOptimizeTNLP(tnlp);
-    impl_->first = false;
+    s = app.OptimizeTNLP(Ipopt::GetRawPtr(nlp));
   } catch (...) {
     s = Ipopt::NonIpopt_Exception_Thrown;
-    impl_->first = true;
   }
   out.status = status_text(s);
   out.converged = (s == Ipopt::Solve_Succeeded || s == Ipopt::Solved_To_Acceptable_Level) &&
-                  nlp.result.size() == x0.size();
+                  nlp->result.size() == blocks.size();
   if (Ipopt::SmartPtr<Ipopt::SolveStatistics> st = app.Statistics(); Ipopt::IsValid(st))
     out.iterations = st->IterationCount();
-  out.x = nlp.result;
+  out.x = std::move(nlp->result);
   return out;
 }
 

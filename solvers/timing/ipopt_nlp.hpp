@@ -1,7 +1,7 @@
 #pragma once
-// One Ipopt solve of the route timing NLP (route_timing.hpp) from one start.
+// One Ipopt solve of several route timing NLPs (route_timing.hpp) stacked
+// into one: each block is one route from one start.
 #include <cstdint>
-#include <memory>
 #include <span>
 #include <string>
 #include <vector>
@@ -10,31 +10,26 @@
 
 namespace exsched::timing {
 
+/// One copy of a route's NLP: its (propagated) steps and the start.
+struct IpoptBlock {
+  std::span<const TimedStep> steps;
+  std::span<const Time> x0;  // within the bounds, steps.size() entries
+};
+
 struct IpoptRun {
-  std::vector<Time> x;       // Ipopt's final point (meaningful when converged)
-  bool converged = false;    // Solve_Succeeded or Solved_To_Acceptable_Level
+  std::vector<std::vector<Time>> x;  // Ipopt's final point, per block (meaningful when converged)
+  bool converged = false;            // Solve_Succeeded or Solved_To_Acceptable_Level
   std::int64_t iterations = 0;
-  std::string status;        // Ipopt's ApplicationReturnStatus, as text
+  std::string status;                // Ipopt's ApplicationReturnStatus, as text
 };
 
-/// Ipopt solves of one route's NLP from several starts. The first start is
-/// solved with OptimizeTNLP, the next ones with ReOptimizeTNLP on the same
-/// TNLP (Ipopt keeps its algorithm objects: the set-up is paid once per
-/// route). A session holds a process-wide mutex for its lifetime: MUMPS,
-/// Ipopt's linear solver here, is not thread-safe.
-class IpoptSession {
- public:
-  /// `steps` propagated (kept by reference: they must outlive the session).
-  IpoptSession(std::span<const TimedStep> steps, const RouteTimingOptions& o);
-  ~IpoptSession();
-  IpoptSession(const IpoptSession&) = delete;
-  IpoptSession& operator=(const IpoptSession&) = delete;
-  /// One solve from `x0` (within the bounds).
-  IpoptRun run(std::span<const Time> x0);
-
- private:
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
-};
+/// One Ipopt solve of the blocks' NLPs side by side: the variables and
+/// constraints of block b are its own, the objective is the sum over the
+/// blocks. The problem is separable, so its optimum is every block's optimum;
+/// Ipopt takes about as many iterations as the slowest block needs, and its
+/// fixed cost per iteration is paid once for all of them. Solves are
+/// serialised by a process-wide mutex: MUMPS, Ipopt's linear solver here, is
+/// not thread-safe.
+IpoptRun solve_stacked(std::span<const IpoptBlock> blocks, const RouteTimingOptions& o);
 
 }  // namespace exsched::timing

@@ -133,40 +133,61 @@ bool same(const std::vector<Time>& a, const std::vector<Time>& b) {
   return true;
 }
 
-}  // namespace
+constexpr double kPinned = 1e-9;  // minutes
 
-RouteTimingResult time_route(std::span<const TimedStep> input, std::span<const Time> given,
-                             const RouteTimingOptions& o) {
+// One job on its way through time_routes: the propagated steps, the given
+// times, the starts to solve from and the best found so far.
+struct Prepared {
+  std::vector<TimedStep> steps;
+  std::vector<std::vector<Time>> starts;
+  double best = -std::numeric_limits<double>::infinity();
+  std::vector<Time> best_x;
   RouteTimingResult out;
-  std::vector<TimedStep> s(input.begin(), input.end());
-  std::vector<Time> x0(given.begin(), given.end());
-  const bool fits = propagate_bounds(s);
+};
+
+// Bounds, the never-applicable cases, the starts. False: nothing to solve.
+bool prepare(const RouteTimingJob& job, const RouteTimingOptions& o, Prepared& p) {
+  RouteTimingResult& out = p.out;
+  std::vector<TimedStep>& s = p.steps;
+  s.assign(job.steps.begin(), job.steps.end());
+  std::vector<Time> x0(job.given.begin(), job.given.end());
+  bool fits = propagate_bounds(s);
+  // Windows that propagation left a rounding error wide (1e-15 minutes) are
+  // a fixed start: an interior point method would crawl in them.
+  bool pinned = false;
+  for (TimedStep& t : s)
+    if (t.lo < t.hi && t.hi - t.lo <= kPinned) t.hi = t.lo, pinned = true;
+  if (pinned) fits = propagate_bounds(s);
   if (x0.empty() && fits)
     for (const TimedStep& t : s) x0.push_back(t.lo);
   out.starts = x0;
   out.given_value = out.value = x0.size() == s.size() ? route_value(s, x0) : 0.0;
-  if (s.empty()) return out;
+  if (s.empty()) return false;
   if (!fits || x0.size() != s.size()) {
     out.message = "no start times fit the windows";
-    return out;
+    return false;
   }
-  for (const TimedStep& t : s)
+  bool varies = false, slack = false;
+  for (const TimedStep& t : s) {
     if (!std::isfinite(t.lo) || !std::isfinite(t.hi)) {
       out.message = "unbounded window";
-      return out;
+      return false;
     }
-  bool varies = false;
-  for (const TimedStep& t : s) varies = varies || (t.reward && !t.reward->is_constant());
+    varies = varies || (t.reward && !t.reward->is_constant());
+    slack = slack || t.lo < t.hi;
+  }
   if (!varies) {
     out.message = "constant rewards";
-    return out;
+    return false;
   }
-
-  std::vector<std::vector<Time>> starts;
+  if (!slack) {
+    out.message = "no slack: every start is fixed by the windows";
+    return false;
+  }
   auto add = [&](std::vector<Time> x) {
-    for (const auto& y : starts)
+    for (const auto& y : p.starts)
       if (same(x, y)) return;
-    starts.push_back(std::move(x));
+    p.starts.push_back(std::move(x));
   };
   if (route_feasible(s, x0, 1e-6)) add(x0);
   std::vector<Time> lo, hi;
@@ -176,35 +197,86 @@ RouteTimingResult time_route(std::span<const TimedStep> input, std::span<const T
   add(hi);
   if (widest > 0.0 && o.grid_points > 0)
     if (GridDpResult dp = grid_dp(s, widest / o.grid_points); !dp.starts.empty()) add(std::move(dp.starts));
+  return true;
+}
 
-  double best = -std::numeric_limits<double>::infinity();
-  std::vector<Time> best_x;
-  IpoptSession ipopt(s, o);
-  for (const std::vector<Time>& start : starts) {
-    ++out.runs;
-    IpoptRun r = ipopt.run(start);
-    out.iterations += r.iterations;
-    if (!r.converged) {
-      ++out.failures;
-      out.message = "ipopt: " + r.status;
-      continue;
-    }
-    repair(s, r.x);
-    if (o.polish) polish(s, r.x, 0.5);
-    const double v = route_value(s, r.x);
-    if (std::isfinite(v) && route_feasible(s, r.x) && v > best) best = v, best_x = std::move(r.x);
-  }
-  if (best_x.empty()) {
+// One converged point of `p`'s NLP: repaired, polished, kept when best.
+void take(Prepared& p, std::vector<Time> x, const RouteTimingOptions& o) {
+  repair(p.steps, x);
+  if (o.polish) polish(p.steps, x, 0.5);
+  const double v = route_value(p.steps, x);
+  if (std::isfinite(v) && route_feasible(p.steps, x) && v > p.best) p.best = v, p.best_x = std::move(x);
+}
+
+void finish(Prepared& p) {
+  RouteTimingResult& out = p.out;
+  if (p.best_x.empty()) {
     out.fell_back = true;
     if (out.message.empty()) out.message = "ipopt: no feasible result";
-    return out;
+    return;
   }
-  if (best > out.given_value + 1e-9 * std::max(1.0, std::abs(out.given_value))) {
+  if (p.best > out.given_value + 1e-9 * std::max(1.0, std::abs(out.given_value))) {
     out.improved = true;
-    out.value = best;
-    out.starts = std::move(best_x);
+    out.value = p.best;
+    out.starts = std::move(p.best_x);
   }
-  return out;
+}
+
+}  // namespace
+
+RouteTimingBatch time_routes(std::span<const RouteTimingJob> jobs, const RouteTimingOptions& o) {
+  std::vector<Prepared> prep(jobs.size());
+  std::vector<IpoptBlock> blocks;
+  std::vector<std::size_t> owner;  // blocks[b] is a start of prep[owner[b]]
+  for (std::size_t k = 0; k < jobs.size(); ++k)
+    if (prepare(jobs[k], o, prep[k]))
+      for (const std::vector<Time>& x : prep[k].starts) {
+        blocks.push_back({prep[k].steps, x});
+        owner.push_back(k);
+        ++prep[k].out.starts_solved;
+      }
+  RouteTimingBatch batch;
+  if (!blocks.empty()) {
+    // Every start of every route in one solve.
+    IpoptRun r = solve_stacked(blocks, o);
+    ++batch.solves;
+    batch.iterations += r.iterations;
+    for (std::size_t k = 0; k < prep.size(); ++k)
+      if (!prep[k].starts.empty()) ++prep[k].out.runs, prep[k].out.iterations += r.iterations;
+    if (r.converged) {
+      for (std::size_t b = 0; b < blocks.size(); ++b) take(prep[owner[b]], std::move(r.x[b]), o);
+    } else if (blocks.size() == 1 || r.status == "maximum_cpu_time_exceeded") {
+      // Nothing to isolate, or no time left to: every start failed.
+      for (std::size_t b = 0; b < blocks.size(); ++b) ++prep[owner[b]].out.failures;
+      for (Prepared& p : prep)
+        if (!p.starts.empty()) p.out.message = "ipopt: " + r.status;
+    } else {
+      // A failure of the stacked solve may come from one start: each alone.
+      for (std::size_t b = 0; b < blocks.size(); ++b) {
+        Prepared& p = prep[owner[b]];
+        IpoptRun one = solve_stacked(std::span(&blocks[b], 1), o);
+        ++batch.solves, ++p.out.runs;
+        batch.iterations += one.iterations, p.out.iterations += one.iterations;
+        if (one.converged) {
+          take(p, std::move(one.x.front()), o);
+        } else {
+          ++p.out.failures;
+          p.out.message = "ipopt: " + one.status;
+        }
+      }
+    }
+  }
+  for (Prepared& p : prep) {
+    if (!p.starts.empty()) finish(p);
+    batch.routes.push_back(std::move(p.out));
+  }
+  return batch;
+}
+
+RouteTimingResult time_route(std::span<const TimedStep> steps, std::span<const Time> given,
+                             const RouteTimingOptions& options) {
+  const RouteTimingJob job{steps, given};
+  return std::move(time_routes(std::span(&job, 1), options).routes.front());
 }
 
 }  // namespace exsched::timing

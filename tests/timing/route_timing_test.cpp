@@ -153,8 +153,8 @@ TEST(RouteTiming, IpoptFailuresFallBackToTheGivenSchedule) {
   EXPECT_TRUE(a.fell_back);
   EXPECT_FALSE(a.improved);
   EXPECT_EQ(a.starts, given);
-  EXPECT_EQ(a.failures, a.runs);
-  EXPECT_GT(a.runs, 0);
+  EXPECT_EQ(a.failures, a.starts_solved);
+  EXPECT_GT(a.starts_solved, 0);
   EXPECT_NE(a.message.find("maximum_iterations_exceeded"), std::string::npos) << a.message;
 
   RouteTimingOptions nan;
@@ -162,7 +162,7 @@ TEST(RouteTiming, IpoptFailuresFallBackToTheGivenSchedule) {
   const RouteTimingResult b = time_route(r.steps, given, nan);
   EXPECT_TRUE(b.fell_back);
   EXPECT_EQ(b.starts, given);
-  EXPECT_EQ(b.failures, b.runs);
+  EXPECT_EQ(b.failures, b.starts_solved);
   EXPECT_NE(b.message.find("invalid_number"), std::string::npos) << b.message;
 
   RouteTimingOptions tight;
@@ -182,6 +182,77 @@ TEST(RouteTiming, NothingToDoForConstantRewardsOrInfeasibleWindows) {
   const RouteTimingResult b = time_route(s, {});
   EXPECT_EQ(b.runs, 0);
   EXPECT_FALSE(b.improved);
+}
+
+// Routes timed together (one stacked Ipopt solve) each reach the fine grid
+// DP's value, as when timed alone, and are never worse than their given times.
+TEST(RouteTiming, RoutesTimedInOneSolveEachReachTheGridDp) {
+  std::mt19937_64 rng(21);
+  constexpr double kStep = 0.01;
+  std::vector<RandomRoute> routes;
+  std::vector<std::vector<Time>> given;
+  for (int k = 0; k < 12; ++k) {
+    routes.push_back(random_route(rng, k % 2 == 1));
+    given.push_back(earliest(routes.back().steps));
+  }
+  std::vector<RouteTimingJob> jobs;
+  for (std::size_t k = 0; k < routes.size(); ++k) jobs.push_back({routes[k].steps, given[k]});
+  const RouteTimingBatch b = time_routes(jobs);
+  ASSERT_EQ(b.routes.size(), routes.size());
+  EXPECT_EQ(b.solves, 1);
+  for (std::size_t k = 0; k < routes.size(); ++k) {
+    std::vector<TimedStep> p = routes[k].steps;
+    ASSERT_TRUE(propagate_bounds(p));
+    const RouteTimingResult& t = b.routes[k];
+    EXPECT_FALSE(t.fell_back) << t.message;
+    ASSERT_TRUE(route_feasible(p, t.starts)) << "route " << k;
+    EXPECT_GE(t.value, t.given_value);
+    const double tol = static_cast<double>(p.size()) * routes[k].lipschitz * kStep + 1e-7;
+    EXPECT_GE(t.value, grid_dp(p, kStep).value - tol) << "route " << k;
+  }
+}
+
+// A reward that evaluates to NaN: its route's solve fails, the others' not.
+class NanCurve final : public Curve {
+ public:
+  double exact(Time t) const override { return t; }
+  void smooth(Time, double& v, double& d1, double& d2) const override { v = d1 = d2 = std::nan(""); }
+};
+
+TEST(RouteTiming, AFailingRouteOfABatchCostsOnlyItself) {
+  const GaussianSumCurve bump(0.0, {{1.0, 20.0, 3.0}});
+  const NanCurve nan;
+  const std::vector<TimedStep> good = {{0, 60, 5, &bump}, {0, 60, 0, &bump}};
+  const std::vector<TimedStep> bad = {{0, 60, 5, &nan}, {0, 60, 0, &bump}};
+  const std::vector<Time> given = {0.0, 5.0};
+  const std::vector<RouteTimingJob> jobs = {{good, given}, {bad, given}};
+  const RouteTimingBatch b = time_routes(jobs);
+  ASSERT_EQ(b.routes.size(), 2u);
+  // The stacked solve meets the NaN; then every start is solved alone.
+  EXPECT_EQ(b.solves, 1 + b.routes[0].starts_solved + b.routes[1].starts_solved);
+  EXPECT_TRUE(b.routes[0].improved);
+  EXPECT_FALSE(b.routes[0].fell_back);
+  EXPECT_NEAR(b.routes[0].starts[0], 17.5, 1e-5);
+  EXPECT_TRUE(b.routes[1].fell_back);
+  EXPECT_EQ(b.routes[1].failures, b.routes[1].starts_solved);
+  EXPECT_EQ(b.routes[1].starts, given);
+  EXPECT_NE(b.routes[1].message.find("invalid_number"), std::string::npos) << b.routes[1].message;
+}
+
+TEST(RouteTiming, NothingToSolveWhenTheWindowsFixEveryStart) {
+  const GaussianSumCurve bump(0.0, {{1.0, 20.0, 3.0}});
+  // The windows fix both starts at 10 and 15 (the first ends by 15 - 5).
+  const std::vector<TimedStep> s = {{10, 12, 5, &bump}, {15, 15, 0, &bump}};
+  const RouteTimingResult a = time_route(s, std::vector<Time>{10.0, 15.0});
+  EXPECT_EQ(a.runs, 0);
+  EXPECT_FALSE(a.improved);
+  EXPECT_NE(a.message.find("no slack"), std::string::npos) << a.message;
+  // Windows a rounding error wide (a few 1e-15 minutes) fix them too.
+  const std::vector<TimedStep> r = {{10, 10 + 4e-15, 5, &bump}, {15, 15 + 4e-15, 0, &bump}};
+  ASSERT_LT(r[0].lo, r[0].hi);
+  const RouteTimingResult b = time_route(r, std::vector<Time>{10.0, 15.0});
+  EXPECT_EQ(b.runs, 0);
+  EXPECT_NE(b.message.find("no slack"), std::string::npos) << b.message;
 }
 
 TEST(RouteTiming, ExactAndLimitedMemoryHessiansAgreeOnAOneBumpRoute) {

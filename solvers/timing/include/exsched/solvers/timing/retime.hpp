@@ -20,12 +20,20 @@ struct RetimeSettings {
 /// time to reach the end site by t_end; rewards of the visits the first
 /// objective counts are PiecewiseCurve's of their Reward. The result replaces
 /// the route only when check(p, new) is valid and its first objective is
-/// strictly better than check(p, old)'s. Ipopt's CPU limit per start is the
-/// smaller of settings' and a quarter of what `deadline` has left.
+/// strictly better than check(p, old)'s. Ipopt's CPU limit per solve is the
+/// smaller of settings' and a quarter of what `deadline` has left. The
+/// outcome's stats are retime_routes' (batch and route) for this one route.
 RetimeOutcome retime_route(const Problem& p, const Route& route, std::span<const TimedVisit> windows,
                            const RetimeSettings& settings = {}, const Deadline* deadline = nullptr);
 
-/// The Retimer "ipopt" of the registry (default settings).
+/// Several routes, each as retime_route times it, with one Ipopt solve for
+/// all of them (time_routes); the batch's stats are `retime_runs` (Ipopt
+/// solves) and `retime_iterations`, each route's `retime_starts` and
+/// `retime_failures`. The CPU limit as in retime_route, for the one solve.
+RetimeBatch retime_routes(std::span<const RetimeJob> jobs, const RetimeSettings& settings = {},
+                          const Deadline* deadline = nullptr);
+
+/// The Retimer "ipopt" of the registry (default settings): retime_routes.
 Retimer ipopt_retimer();
 
 }  // namespace exsched::timing

@@ -7,7 +7,8 @@
 //                                            carry the interval's start/end)
 //        s_{i+1} - s_i >= sep_i              (duration + travel to the next)
 //
-// Solved by Ipopt (C++ TNLP) from several starts; see time_route().
+// Solved by Ipopt (C++ TNLP) from several starts; see time_route() and, for
+// several routes in one solve, time_routes().
 #include <cstdint>
 #include <limits>
 #include <span>
@@ -45,9 +46,10 @@ struct RouteTimingResult {
   double given_value = 0.0;   // ... at the given starts
   bool improved = false;      // strictly better than the given starts
   bool fell_back = false;     // every Ipopt start failed: `starts` are the given ones
-  int runs = 0;               // Ipopt solves
-  int failures = 0;           // ... that did not converge (or met a NaN, a limit, restoration failure)
-  std::int64_t iterations = 0;
+  int starts_solved = 0;      // starts given to Ipopt
+  int failures = 0;           // ... whose solve did not converge (or met a NaN, a limit, restoration failure)
+  int runs = 0;               // Ipopt solves this route took part in
+  std::int64_t iterations = 0;  // their iterations (shared with the other routes of a batch)
   std::string message;        // the last failure's Ipopt status, or why nothing was done
 };
 
@@ -74,10 +76,31 @@ GridDpResult grid_dp(std::span<const TimedStep> steps, double step);
 /// latest, and the grid DP's best point on a grid of grid_points over the
 /// widest window — each followed by a feasibility repair (forward pass) and
 /// the kink polish; the best exact value wins and replaces `given` only when
-/// strictly better. Runs that Ipopt does not report as converged are
-/// discarded (counted in `failures`); when every run is discarded the result
-/// is `given` with `fell_back`. Never throws for finite input.
+/// strictly better. Starts whose solve Ipopt does not report as converged
+/// are discarded (counted in `failures`); when every start is discarded the
+/// result is `given` with `fell_back`. Nothing is solved when the windows
+/// leave no slack, the rewards are constant or no times fit. Never throws
+/// for finite input. time_routes with one job.
 RouteTimingResult time_route(std::span<const TimedStep> steps, std::span<const Time> given,
                              const RouteTimingOptions& options = {});
+
+/// One route for time_routes: its steps and given start times (empty: the
+/// earliest); both must outlive the call.
+struct RouteTimingJob {
+  std::span<const TimedStep> steps;
+  std::span<const Time> given;
+};
+
+struct RouteTimingBatch {
+  std::vector<RouteTimingResult> routes;  // one per job, in order
+  int solves = 0;                         // Ipopt solves for the whole batch
+  std::int64_t iterations = 0;            // their iterations
+};
+
+/// Routes timed as time_route times each, with every start of every route
+/// in one Ipopt solve (the NLP is separable: stacked copies, one per start).
+/// When that solve does not converge for a reason other than its CPU limit,
+/// each start is solved alone, so one failing start costs only itself.
+RouteTimingBatch time_routes(std::span<const RouteTimingJob> jobs, const RouteTimingOptions& options = {});
 
 }  // namespace exsched::timing
