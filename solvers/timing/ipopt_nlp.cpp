@@ -190,6 +190,10 @@ Ipopt::IpoptApplication& application() {
     // Iterative refinement only when the residual asks for it (Ipopt's
     // default is at least one step): one MUMPS solve per iteration, not two.
     a->Options()->SetIntegerValue("min_refinement_steps", 0);
+    // Rewards are probabilities (sums of order 1 to 10): scaled by 10 against
+    // the barrier term, the stacked solves of the benchmark's intervals take
+    // 31 iterations instead of 34 (3 and 30: 32.4, 31.1; 100: 36).
+    a->Options()->SetNumericValue("obj_scaling_factor", 10.0);
     std::istringstream none;
     a->Initialize(none);
     return a;
