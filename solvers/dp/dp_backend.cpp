@@ -29,6 +29,7 @@ namespace {
 enum class Add { all, one };
 enum class Scope { route, cycle };
 enum class Algorithm { labeling, pulse };
+enum class Backward { automatic, on, off };
 
 struct DpOptions {
   PrimalStart start;
@@ -36,11 +37,12 @@ struct DpOptions {
   Add dssr_add = Add::all;
   Scope dssr_memory = Scope::route;
   int ng_size = 0;
-  bool completion_bound = true;
+  Backward completion_bound = Backward::automatic;
   Algorithm algorithm = Algorithm::labeling;
-  int pulse_bound_steps = 25;
+  int pulse_bound_steps = 200;
   double pulse_bound_share = 0.3;
   long long pulse_entry_pulses = 100000;
+  double pulse_probe_ratio = 0.25;
 };
 
 // Index of the objective the labeling maximises (the first reward objective).
@@ -95,9 +97,11 @@ class DpSolver final : public Backend<DpOptions> {
         .number("ng-size", &O::ng_size, 0, 1000,
                 "every visit remembers the resources of this many nearest visits from the first pass on (ng-route "
                 "memory; 0: none, the first pass is the plain relaxation)")
-        .flag("completion-bound", &O::completion_bound,
-              "prune with the backward bound on the reward still collectable from a visit at a start time "
-              "(false: only the effective windows and the sum of the unused rewards)")
+        .choice("completion-bound", &O::completion_bound,
+                {{"auto", Backward::automatic}, {"true", Backward::on}, {"false", Backward::off}},
+                "true: prune with the backward bound on the reward still collectable from a visit at a start time "
+                "(false: only the effective windows and the sum of the unused rewards); auto: true with "
+                "algorithm=labeling, false with pulse (its bounding table bounds tighter; docs/defaults.md)")
         .choice("algorithm", &O::algorithm, {{"labeling", Algorithm::labeling}, {"pulse", Algorithm::pulse}},
                 "labeling (DSSR passes, above) or pulse: a depth-first search over elementary routes with bound, "
                 "window and rollback pruning (docs/dp.md; constant rewards only)")
@@ -108,8 +112,12 @@ class DpSolver final : public Backend<DpOptions> {
                 "algorithm=pulse: share of the remaining time the bounding table may take; entries it has no time "
                 "for fall back to the completion bound")
         .number("pulse-entry-pulses", &O::pulse_entry_pulses, 1, 1e12,
-                "algorithm=pulse: pulses one entry of the bounding table may take; an entry that needs more stays "
-                "unknown (the completion bound stands in)");
+                "algorithm=pulse: pulses one entry of the bounding table may take; an entry that needs more is "
+                "bounded by the potentials of the successors it left open")
+        .number("pulse-probe-ratio", &O::pulse_probe_ratio, 0.0, 100.0,
+                "algorithm=pulse: between the table's steps, probe the search from the start with this share of "
+                "the bounding pulses so far (each probe after twice the pulses of the last; one that finishes "
+                "ends the solve; 0: no probes)");
     return t;
   }
 
@@ -159,7 +167,9 @@ Result DpSolver::do_solve(const Problem& p, const SolveOptions& opt, const DpOpt
   res.stats["visits_kept"] = in.n;
   if (in.direct) offer(Schedule{{Route{}}});
 
-  const dp::CompletionBound cb = o.completion_bound ? dp::backward_bound(in, clock, o.label_limit) : dp::window_bound(in);
+  const bool backward = o.completion_bound == Backward::on ||
+                        (o.completion_bound == Backward::automatic && o.algorithm == Algorithm::labeling);
+  const dp::CompletionBound cb = backward ? dp::backward_bound(in, clock, o.label_limit) : dp::window_bound(in);
   res.stats["backward_labels"] = static_cast<double>(cb.labels());
   res.stats["completion_bound_complete"] = cb.complete() ? 1.0 : 0.0;
   res.stats["backward_time_s"] = clock.elapsed_s();
@@ -195,7 +205,7 @@ Result DpSolver::do_solve(const Problem& p, const SolveOptions& opt, const DpOpt
   if (o.algorithm == Algorithm::pulse && bound != dp::kNone) {
     const dp::PulseResult pr = dp::pulse_search(
         in, cb, inc, opt.relative_gap, {&clock, opt.node_limit, &nodes, o.pulse_bound_steps, o.pulse_bound_share,
-                  o.pulse_entry_pulses});
+                  o.pulse_entry_pulses, o.pulse_probe_ratio});
     status = pr.end == dp::PassEnd::done ? (inc.has ? Status::optimal : Status::infeasible)
              : pr.end == dp::PassEnd::time_limit ? Status::time_limit : Status::node_limit;
     if (pr.end != dp::PassEnd::done) bound = std::min(bound, pr.bound);
@@ -204,6 +214,8 @@ Result DpSolver::do_solve(const Problem& p, const SolveOptions& opt, const DpOpt
     res.stats["pulse_pruned_window"] = static_cast<double>(pr.pruned_window);
     res.stats["pulse_bounding_pulses"] = static_cast<double>(pr.bounding_pulses);
     res.stats["pulse_table_entries"] = pr.table_entries;
+    res.stats["pulse_probes"] = static_cast<double>(pr.probes);
+    res.stats["pulse_probe_pulses"] = static_cast<double>(pr.probe_pulses);
     res.stats["pulse_bounding_time_s"] = pr.bounding_time_s;
   }
   while (o.algorithm == Algorithm::labeling && bound != dp::kNone) {

@@ -38,8 +38,9 @@ class Pulse {
     succ_.resize(n);
     for (std::size_t v = 0; v < n; ++v) {  // nearest successor first (ties: index), deterministic
       succ_[v] = in.succ[v];
-      std::stable_sort(succ_[v].begin(), succ_[v].end(),
-                       [&](int a, int b) { return in.s(static_cast<int>(v), a) < in.s(static_cast<int>(v), b); });
+      std::stable_sort(succ_[v].begin(), succ_[v].end(), [&](int a, int b) {
+        return in.s(static_cast<int>(v), a) < in.s(static_cast<int>(v), b);
+      });
     }
     for (int w = 0; w < in.n; ++w) root_.push_back(w);
     std::stable_sort(root_.begin(), root_.end(), [&](int a, int b) {
@@ -50,25 +51,39 @@ class Pulse {
   PulseResult run() {
     if (lim_.bound_steps > 0 && in_.n > 0) bounding();
     res_.bounding_time_s = lim_.clock->elapsed_s();
+    // Unless a probe finished the search (or ran into the limit and set the bound).
+    if (!solved_ && res_.end == PassEnd::done) root_search(-1);
+    return res_;
+  }
+
+ private:
+  // The search from the start; with budget >= 0 a probe that gives up after that many pulses (false; the
+  // incumbents it found are kept). True: the search is finished (the incumbent is optimal).
+  bool root_search(long long budget) {
     threshold_ = prune_threshold(inc_, gap_);
     sub_ = false;
+    main_cut_ = false;
+    budget_ = budget;
+    main_start_ = pulses_;
     // Root: the potentials of the first visits, kept for the bound on a cut.
     std::vector<double> pot(root_.size(), kNone);
     for (std::size_t q = 0; q < root_.size(); ++q) {
       const int w = root_[q];
-      const double s = std::max(in_.first_arrival[static_cast<std::size_t>(w)], in_.open[static_cast<std::size_t>(w)]);
+      const double s =
+          std::max(in_.first_arrival[static_cast<std::size_t>(w)], in_.open[static_cast<std::size_t>(w)]);
       if (s <= in_.l[static_cast<std::size_t>(w)] + kEps) pot[q] = potential(w, s, 0.0, 0.0, kNone);
     }
     std::size_t q = 0;
-    for (; q < root_.size() && stop_ == PassEnd::done; ++q) {
+    for (; q < root_.size() && stop_ == PassEnd::done && !main_cut_; ++q) {
       if (pot[q] == kNone) continue;
       if (pot[q] <= threshold_) {
         ++res_.pruned_bound;
         continue;
       }
       const int w = root_[q];
-      enter(w, std::max(in_.first_arrival[static_cast<std::size_t>(w)], in_.open[static_cast<std::size_t>(w)]), 0.0,
-            0.0);
+      enter(w,
+            std::max(in_.first_arrival[static_cast<std::size_t>(w)], in_.open[static_cast<std::size_t>(w)]),
+            0.0, 0.0);
     }
     if (stop_ != PassEnd::done) {  // open: the root pulse that was cut (q - 1) and those after it
       res_.end = stop_;
@@ -76,10 +91,9 @@ class Pulse {
       for (std::size_t k = q == 0 ? 0 : q - 1; k < root_.size(); ++k) b = std::max(b, pot[k]);
       res_.bound = b;
     }
-    return res_;
+    return stop_ == PassEnd::done && !main_cut_;
   }
 
- private:
   std::size_t cell(int w, int k) const {
     return static_cast<std::size_t>(w) * static_cast<std::size_t>(steps_) + static_cast<std::size_t>(k);
   }
@@ -89,7 +103,7 @@ class Pulse {
     if (steps_ == 0) return nullptr;
     int k = std::min(static_cast<int>((s - tau0_) / delta_), steps_ - 1);
     for (; k >= 0; --k) {
-      if (tau0_ + k * delta_ > s) continue;  // (rounding)
+      if (tau0_ + k * delta_ > s) continue;                // (rounding)
       if (known_[cell(w, k)]) return &table_[cell(w, k)];  // an earlier entry bounds too
     }
     return nullptr;
@@ -140,12 +154,13 @@ class Pulse {
       if (sub_ && lim_.clock->elapsed_s() > bounding_until_) sub_cut_ = true;
     }
     if (sub_ && pulses_ - entry_start_ > lim_.entry_pulses) entry_cut_ = true;
+    if (!sub_ && budget_ >= 0 && pulses_ - main_start_ > budget_) main_cut_ = true;
   }
 
   // The pulse arrives at w and starts it at s (feasible, resource unused, potential above the threshold).
   void enter(int w, double s, double r, double capused) {
     tick();
-    if (stop_ != PassEnd::done || sub_cut_ || entry_cut_) return;
+    if (stop_ != PassEnd::done || sub_cut_ || entry_cut_ || main_cut_) return;
     const auto uw = static_cast<std::size_t>(w);
     const int res = in_.resource[uw];
     const double rw = r + in_.reward[uw], cw = capused + in_.res_cap[static_cast<std::size_t>(res)];
@@ -153,8 +168,11 @@ class Pulse {
     start_.push_back(s);
     used_[static_cast<std::size_t>(res)] = 1;
     if (s + in_.to_end[uw] <= in_.t_end + kEps) complete(rw);
+    // A bounding pulse's first visit whose entry runs out of pulses: the successors left open are only
+    // bounded (their potentials, the entry's upper bound), not entered.
+    const bool sub_root = sub_ && path_.size() == 1;
     for (int c : succ_[uw]) {
-      if (stop_ != PassEnd::done || sub_cut_ || entry_cut_) break;
+      if (stop_ != PassEnd::done || sub_cut_ || main_cut_ || (entry_cut_ && !sub_root)) break;
       const auto uc = static_cast<std::size_t>(c);
       if (used_[static_cast<std::size_t>(in_.resource[uc])]) continue;
       const double sc = std::max(s + in_.s(w, c), in_.open[uc]);
@@ -167,6 +185,10 @@ class Pulse {
         ++res_.pruned_window;
         continue;
       }
+      if (entry_cut_) {  // (sub_root)
+        cut_bound_ = std::max(cut_bound_, pc);
+        continue;
+      }
       if (pc <= threshold_) {
         ++res_.pruned_bound;
         continue;
@@ -176,6 +198,7 @@ class Pulse {
         continue;
       }
       enter(c, sc, rw, cw);
+      if (sub_root && entry_cut_) cut_bound_ = std::max(cut_bound_, pc);  // c's subtree was not finished
     }
     used_[static_cast<std::size_t>(res)] = 0;
     path_.pop_back();
@@ -191,7 +214,8 @@ class Pulse {
     }
     Route sched;
     for (std::size_t q = 0; q < path_.size(); ++q)
-      sched.visits.push_back({visit_id(static_cast<std::size_t>(in_.visit[static_cast<std::size_t>(path_[q])])), start_[q]});
+      sched.visits.push_back(
+          {visit_id(static_cast<std::size_t>(in_.visit[static_cast<std::size_t>(path_[q])])), start_[q]});
     inc_.has = true;
     inc_.value = value;
     inc_.schedule.routes = {std::move(sched)};
@@ -210,38 +234,72 @@ class Pulse {
     tau0_ = lo;
     delta_ = (hi - lo) / steps_;
     table_.assign(static_cast<std::size_t>(in_.n) * static_cast<std::size_t>(steps_), kNone);
+    lower_.assign(table_.size(), kNone);
     known_.assign(table_.size(), 0);
     const double now = lim_.clock->elapsed_s();
     bounding_until_ = now + lim_.bound_share * std::max(0.0, lim_.clock->remaining_s());
     sub_ = true;
-    const long long before = pulses_;
-    for (int k = steps_ - 1; k >= 0 && !sub_cut_ && stop_ == PassEnd::done; --k)
-      for (int w = 0; w < in_.n && !sub_cut_ && stop_ == PassEnd::done; ++w) {
-        const auto uw = static_cast<std::size_t>(w);
-        const double s = std::max(tau0_ + k * delta_, in_.open[uw]);
-        double best = kNone;
-        if (s <= in_.l[uw] + kEps && cb_.at(w, s) != kNone) {
-          // A route from w started at tau_{k+1} fits when w starts earlier (waiting): the entry is
-          // at least the next one's, and the pulse only looks for better.
-          sub_best_ = k + 1 < steps_ && known_[cell(w, k + 1)] ? table_[cell(w, k + 1)] : kNone;
-          threshold_ = sub_best_;
-          entry_start_ = pulses_;
-          entry_cut_ = false;
-          enter(w, s, 0.0, 0.0);
-          best = sub_best_;
-        }
-        if (sub_cut_ || stop_ != PassEnd::done) break;
-        if (entry_cut_) {  // too many pulses for this entry: unknown, the completion bound stands in
-          entry_cut_ = false;
-          continue;
-        }
-        table_[cell(w, k)] = best;
-        known_[cell(w, k)] = 1;
-        ++res_.table_entries;
+    long long probe_at = 0;  // bounding pulses after which the next probe runs
+    for (int k = steps_ - 1; k >= 0 && !sub_cut_ && stop_ == PassEnd::done; --k) {
+      bounding_step(k);
+      // A probe: the search from the start with the table so far, for a share of the bounding pulses so
+      // far; the next one after twice as many (its pulses are at most ratio times the bounding's).
+      const long long spent = pulses_ - res_.probe_pulses;
+      if (k == 0 || lim_.probe_ratio <= 0.0 || spent < probe_at || sub_cut_ || stop_ != PassEnd::done)
+        continue;
+      const long long from = pulses_;
+      ++res_.probes;
+      const bool done = root_search(static_cast<long long>(lim_.probe_ratio * static_cast<double>(spent)));
+      res_.probe_pulses += pulses_ - from;
+      sub_ = true;
+      main_cut_ = false;
+      budget_ = -1;
+      if (done || stop_ != PassEnd::done) {
+        solved_ = done;
+        break;
       }
-    res_.bounding_pulses = pulses_ - before;
+      probe_at = 2 * spent;
+    }
+    res_.bounding_pulses = pulses_ - res_.probe_pulses;
     sub_ = false;
     sub_cut_ = false;
+  }
+
+  // The entries of step k, every visit.
+  void bounding_step(int k) {
+    for (int w = 0; w < in_.n && !sub_cut_ && stop_ == PassEnd::done; ++w) {
+      const auto uw = static_cast<std::size_t>(w);
+      const double s = std::max(tau0_ + k * delta_, in_.open[uw]);
+      if (k + 1 < steps_ && known_[cell(w, k + 1)] && in_.open[uw] >= tau0_ + (k + 1) * delta_) {
+        // w opens after the next step too: the same start, the same entry (no pulse).
+        table_[cell(w, k)] = table_[cell(w, k + 1)];
+        lower_[cell(w, k)] = lower_[cell(w, k + 1)];
+        known_[cell(w, k)] = 1;
+        ++res_.table_entries;
+        continue;
+      }
+      double best = kNone;
+      if (s <= in_.l[uw] + kEps && cb_.at(w, s) != kNone) {
+        // A route from w started at tau_{k+1} fits when w starts earlier (waiting): the entry is at
+        // least the best route the next one found, and the pulse only looks for better (exact as long
+        // as it finishes).
+        sub_best_ = k + 1 < steps_ && known_[cell(w, k + 1)] ? lower_[cell(w, k + 1)] : kNone;
+        threshold_ = sub_best_;
+        entry_start_ = pulses_;
+        entry_cut_ = false;
+        cut_bound_ = kNone;
+        enter(w, s, 0.0, 0.0);
+        best = sub_best_;
+      }
+      if (sub_cut_ || stop_ != PassEnd::done) break;
+      // Too many pulses for this entry: the best route found and the potentials of the first successors
+      // left open bound it.
+      table_[cell(w, k)] = entry_cut_ ? std::max(best, cut_bound_) : best;
+      lower_[cell(w, k)] = best;
+      entry_cut_ = false;
+      known_[cell(w, k)] = 1;
+      ++res_.table_entries;
+    }
   }
 
   const Instance& in_;
@@ -260,11 +318,14 @@ class Pulse {
   // The bounding table and phase.
   int steps_ = 0;
   double tau0_ = 0.0, delta_ = 1.0;
-  std::vector<double> table_;
+  std::vector<double> table_, lower_;  // per entry: an upper bound (used), the best route found (a seed)
   std::vector<char> known_;
   bool sub_ = false, sub_cut_ = false, entry_cut_ = false;
   long long entry_start_ = 0;
-  double sub_best_ = kNone, bounding_until_ = 0.0;
+  double sub_best_ = kNone, bounding_until_ = 0.0, cut_bound_ = kNone;
+  // Probes of the search from the start between the steps.
+  bool main_cut_ = false, solved_ = false;
+  long long budget_ = -1, main_start_ = 0;
   PulseResult res_;
 };
 

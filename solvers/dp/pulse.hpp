@@ -13,19 +13,21 @@ namespace exsched::dp {
 
 struct PulseLimits {
   const Deadline* clock = nullptr;
-  long long node_limit = -1;    // pulses over the whole solve (-1: none)
-  long long* nodes = nullptr;   // pulses so far (updated)
-  int bound_steps = 0;          // time steps of the bounding table (0: no table)
-  double bound_share = 0.0;     // share of the remaining time the bounding phase may use
-  long long entry_pulses = 0;   // pulses one entry of the table may take (more: the entry stays unknown)
+  long long node_limit = -1;   // pulses over the whole solve (-1: none)
+  long long* nodes = nullptr;  // pulses so far (updated)
+  int bound_steps = 0;         // time steps of the bounding table (0: no table)
+  double bound_share = 0.0;    // share of the remaining time the bounding phase may use
+  long long entry_pulses = 0;  // pulses one entry of the table may take (more: the entry is only bounded)
+  double probe_ratio = 0.0;  // probes between the steps: pulses of one as a share of the bounding's (0: none)
 };
 
 struct PulseResult {
   PassEnd end = PassEnd::done;
-  double bound = kNone;          // on a cut: max over the open branches' potentials (else kNone)
+  double bound = kNone;  // on a cut: max over the open branches' potentials (else kNone)
   long long pruned_bound = 0, pruned_rollback = 0, pruned_window = 0;
-  long long bounding_pulses = 0;
-  int table_entries = 0;         // entries of the bounding table that were computed
+  long long bounding_pulses = 0;  // in the entries' pulses (not the probes')
+  long long probes = 0, probe_pulses = 0;
+  int table_entries = 0;  // entries of the bounding table that were computed
   double bounding_time_s = 0.0;
 };
 

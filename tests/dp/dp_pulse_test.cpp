@@ -34,17 +34,22 @@ Params pulse(Params extra = {}) {
 
 // 240 gaps: 100 of shape_of, 60 of mixed_shape (OPTW-like, 8..13 visits),
 // 80 over a matrix without the triangle inequality. The pulse alone (no
-// primal start), with the default table, without a table, and with a table
-// whose entries are mostly cut short, reaches the oracle; so does the
-// labeling; the MIP backends on a sample of the first 160.
+// primal start), with the default table, without a table, with a table
+// whose entries are mostly cut short (bounded by the successors they left
+// open; with and without the backward bound and the probes), and with probes
+// too short to finish, reaches the oracle; so does the labeling; the MIP
+// backends on a sample of the first 160.
 TEST(DpPulse, EqualsBruteForceTheLabelingAndTheMipBackends) {
   const Params variants[] = {
       pulse({{"primal-start", "none"}}),
       pulse(),
       pulse({{"pulse-bound-steps", "0"}, {"primal-start", "none"}}),
       pulse({{"pulse-bound-steps", "7"}, {"pulse-entry-pulses", "3"}, {"primal-start", "none"}}),
+      pulse({{"pulse-bound-steps", "7"}, {"pulse-entry-pulses", "3"}, {"pulse-probe-ratio", "0"},
+             {"completion-bound", "true"}, {"primal-start", "none"}}),
+      pulse({{"pulse-probe-ratio", "0.01"}, {"primal-start", "none"}}),
   };
-  int mutex = 0, rollback = 0;
+  int mutex = 0, rollback = 0, probed = 0;
   for (int k = 0; k < 240; ++k) {
     Problem p;
     if (k < 160) {
@@ -66,6 +71,7 @@ TEST(DpPulse, EqualsBruteForceTheLabelingAndTheMipBackends) {
       expect_bounds_at_least(r, oracle);
       EXPECT_NEAR(*r.bound, oracle, 1e-6);
       rollback += r.stats.at("pulse_pruned_rollback") > 0;
+      probed += r.stats.at("pulse_probes") > 0;
     }
     const Result l = run_dp(p);
     ASSERT_EQ(l.status, Status::optimal) << l.message;
@@ -80,6 +86,7 @@ TEST(DpPulse, EqualsBruteForceTheLabelingAndTheMipBackends) {
   }
   EXPECT_GE(mutex, 60);
   EXPECT_GE(rollback, 20) << "rollback pruning must have cut some pulses";
+  EXPECT_GE(probed, 240) << "the probes between the table's steps must have run";
 }
 
 TEST(DpPulse, MediumInstanceEqualsTheLabeling) {
