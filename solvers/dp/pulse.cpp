@@ -19,8 +19,11 @@
 // started at max(tau_k, open_w) to the end, found by the pulse itself (from
 // the latest step back, so that later entries bound the deeper pulses). A
 // route from w started at s >= tau_k collects no more (a later start never
-// helps). Entries the bounding phase had no time for are unknown; the
-// completion bound stands in.
+// helps). An entry whose pulse runs out of pulses is bounded by the best
+// route found and the potentials of the first successors left open.
+// Entries the bounding phase had no time for are unknown; the completion
+// bound stands in. Between the steps, probes: the search from the start with
+// a budget of pulses; one that finishes ends the solve.
 #include "pulse.hpp"
 
 #include <algorithm>

@@ -5,8 +5,9 @@
 // over elementary routes from the start, pruned by the effective windows,
 // by bounds (the completion bound and a table of elementary bounds per visit
 // and start time computed first by the pulse itself, from the latest time
-// step back), by rollback (the last two visits swapped reach the current one
-// strictly earlier) and by the incumbent. Constant rewards only.
+// step back; probes of the search from the start between its steps), by
+// rollback (the last two visits swapped reach the current one strictly
+// earlier) and by the incumbent. Constant rewards only.
 #include "labeling.hpp"
 
 namespace exsched::dp {
