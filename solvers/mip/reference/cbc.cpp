@@ -105,8 +105,36 @@ constexpr double kDeadlineShare = 0.97;
 
 double seconds(SteadyClock::duration d) { return std::chrono::duration<double>(d).count(); }
 
-// CbcMain1 calls its callback at fixed points without checking it for null.
-int no_callback(CbcModel*, int) { return 0; }
+// CbcMain1 calls its callback at fixed points: 1 after the first LP solve,
+// 2 after its preprocessing (CglPreProcess), 3 before the branch-and-bound,
+// and stops when it returns nonzero. Neither handler is called inside the
+// preprocessing, nor between 2 and the first event of the branch-and-bound
+// (the preprocessed model is a new solver), so the callback stops CBC there
+// once the deadline has passed, and at 1 when the time left is less than
+// kPreprocessPerFirstSolve times what CBC took so far (the preprocessing
+// took 0.55 to 0.65 times the first solve on c102's model, 6,780 rows,
+// whose first solve alone took 0.6 s). Without this, `cbc` took up to
+// 1.33 s at a 1 s limit. The callback has no user pointer, hence the
+// thread_local state.
+constexpr double kPreprocessPerFirstSolve = 1.0;
+struct CallbackState {
+  Watch* watch = nullptr;
+  SteadyClock::time_point started;
+};
+thread_local CallbackState tls_callback;
+int stop_at_deadline(CbcModel*, int where) {
+  Watch* w = tls_callback.watch;
+  if (!w) return 0;
+  if (where == 1) {
+    const auto now = SteadyClock::now();
+    if (w->end - now < std::chrono::duration_cast<SteadyClock::duration>(kPreprocessPerFirstSolve *
+                                                                         (now - tls_callback.started))) {
+      w->fired = true;
+      return 1;
+    }
+  }
+  return (where == 2 || where == 3) && w->passed() ? 1 : 0;
+}
 
 }  // namespace
 
@@ -215,7 +243,9 @@ MipResult cbc_solve_mip(const MipModel& model, const ReferenceOptions& options) 
   args.emplace_back("-quit");
   std::vector<const char*> argv;
   for (const std::string& a : args) argv.push_back(a.c_str());
-  const int ret = CbcMain1(static_cast<int>(argv.size()), argv.data(), cbc, no_callback, data);
+  tls_callback = {&watch, SteadyClock::now()};
+  const int ret = CbcMain1(static_cast<int>(argv.size()), argv.data(), cbc, stop_at_deadline, data);
+  tls_callback = {};
   const double elapsed = std::chrono::duration<double>(SteadyClock::now() - t0).count();
   r.nodes = cbc.getNodeCount();
   r.lp_iterations = cbc.getIterationCount();
