@@ -113,10 +113,10 @@ double seconds(SteadyClock::duration d) { return std::chrono::duration<double>(d
 // once the deadline has passed, and at 1 when the time left is less than
 // kPreprocessPerFirstSolve times what CBC took so far (the preprocessing
 // took 0.55 to 0.65 times the first solve on c102's model, 6,780 rows,
-// whose first solve alone took 0.6 s). Without this, `cbc` took up to
-// 1.33 s at a 1 s limit. The callback has no user pointer, hence the
+// whose first solve alone took 0.6 s; with a factor of 1, c109 still ended
+// at 1.14 s). Without this, `cbc` took up to 1.33 s at a 1 s limit. The callback has no user pointer, hence the
 // thread_local state.
-constexpr double kPreprocessPerFirstSolve = 1.0;
+constexpr double kPreprocessPerFirstSolve = 2.0;
 struct CallbackState {
   Watch* watch = nullptr;
   SteadyClock::time_point started;
