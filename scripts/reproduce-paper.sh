@@ -41,6 +41,9 @@ if [ -z "${EXSCHED_CLI:-}" ]; then
 fi
 [ -x "$EXSCHED_CLI" ] || { echo "reproduce-paper: no executable $EXSCHED_CLI" >&2; exit 2; }
 
+# Uncommitted changes to tracked files, read before this script writes its
+# outputs (which are tracked files themselves).
+dirty=$(git status --porcelain --untracked-files=no 2>/dev/null | grep -q . && echo true || echo false)
 mkdir -p "$OUT"
 cmd=("$EXSCHED_CLI" simulate --algorithms "$ALGORITHMS" --trials "$TRIALS" --intervals "$INTERVALS"
      --seed "$SEED" --threads "$THREADS" -o "$OUT/simulation.jsonl")
@@ -57,7 +60,6 @@ if [ "$sim_rc" -ne 0 ] && [ "$sim_rc" -ne 1 ]; then
 fi
 
 commit=$(git rev-parse --short=12 HEAD 2>/dev/null || echo unknown)
-dirty=$(git status --porcelain 2>/dev/null | grep -q . && echo true || echo false)
 cpu=$(grep -m1 'model name' /proc/cpuinfo 2>/dev/null | sed 's/.*: //' || echo unknown)
 cat > "$OUT/run.json" <<JSON
 {"command": "$(printf '%s ' "${cmd[@]}" | sed 's/ $//')",

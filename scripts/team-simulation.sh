@@ -47,7 +47,7 @@ done
 
 # The code's state before the runs write into OUT (which may be in the tree).
 commit=$(git rev-parse --short=12 HEAD 2>/dev/null || echo unknown)
-dirty=$(git status --porcelain 2>/dev/null | grep -q . && echo true || echo false)
+dirty=$(git status --porcelain --untracked-files=no 2>/dev/null | grep -q . && echo true || echo false)
 mkdir -p "$OUT"
 runs=""
 # one_run FILE TRIALS ALGORITHMS [--opt K=V]: a simulate run into OUT/FILE.gz, listed in run.json
