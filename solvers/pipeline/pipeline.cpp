@@ -2,6 +2,7 @@
 #include "exsched/solvers/pipeline/pipeline.hpp"
 
 #include <optional>
+#include <span>
 #include <sstream>
 #include <utility>
 
@@ -142,27 +143,11 @@ class Pipeline final : public Solver {
       gap_opt.time_limit_s = deadline.remaining_s();
       r = gap_->solve(p, gap_opt);
       // Each robot's route on its own: one robot's times do not constrain another's.
-      if (const Retimer* rt = retimer(po.retime); rt && has_schedule(r)) {
-        std::vector<Problem> solos;
-        solos.reserve(r.schedule.routes.size());  // the jobs point into it
-        std::vector<RetimeJob> jobs;
-        std::vector<std::size_t> robot;
-        for (std::size_t k = 0; k < r.schedule.routes.size(); ++k) {
-          if (p.robots.size() > 1 && r.schedule.routes[k].visits.empty()) continue;
-          const Problem* q = &p;
-          if (p.robots.size() > 1) q = &solos.emplace_back(solo(p, k));
-          jobs.push_back({q, &r.schedule.routes[k], {}});
-          robot.push_back(k);
-        }
-        RetimeBatch b = rt->run(jobs, &deadline);
-        add_stats(r, b, "");
-        for (std::size_t j = 0; j < jobs.size(); ++j)
-          if (b.routes[j].replaced) {
-            r.schedule.routes[robot[j]] = std::move(b.routes[j].route);
-            r.objective = evaluate_objectives(p, r.schedule);
-            if (r.status == Status::optimal) r.status = Status::feasible;  // the proof was for other times
-            r.bound.reset();
-          }
+      if (const Retimer* rt = retimer(po.retime);
+          rt && has_schedule(r) && retime_each_robot(*rt, p, r.schedule.routes, {}, deadline, r, "")) {
+        r.objective = evaluate_objectives(p, r.schedule);
+        if (r.status == Status::optimal) r.status = Status::feasible;  // the proof was for other times
+        r.bound.reset();
       }
     } else {
       r.status = Status::feasible;
@@ -198,23 +183,11 @@ class Pipeline final : public Solver {
     // ... or, in the same order, at the times that maximise their reward there
     // (per robot, each robot's requests as that robot's route).
     if (const Retimer* rt = retimer(po.request_timing); rt && !er.route.empty()) {
-      std::vector<Problem> solos;
-      solos.reserve(requests.size());  // the jobs point into them
       std::vector<Route> routes;
       routes.reserve(requests.size());
-      std::vector<RetimeJob> jobs;
-      std::vector<std::size_t> robot;
-      for (std::size_t r = 0; r < requests.size(); ++r) {
-        if (requests[r].empty() && p.robots.size() > 1) continue;
-        const Problem* q = &p;
-        if (p.robots.size() > 1) q = &solos.emplace_back(solo(p, r));
-        jobs.push_back({q, &routes.emplace_back(Route{requests[r]}), rr.windows});
-        robot.push_back(r);
-      }
-      const RetimeBatch b = rt->run(jobs, &deadline);
-      add_stats(res, b, "request_");
-      for (std::size_t j = 0; j < jobs.size(); ++j)
-        if (b.routes[j].replaced) requests[robot[j]] = b.routes[j].route.visits;
+      for (const std::vector<ScheduledVisit>& visits : requests) routes.push_back(Route{visits});
+      if (retime_each_robot(*rt, p, routes, rr.windows, deadline, res, "request_"))
+        for (std::size_t r = 0; r < requests.size(); ++r) requests[r] = std::move(routes[r].visits);
     }
     res.stats["request_orders_explored"] = static_cast<double>(er.orders);
     res.stats["request_nodes"] = static_cast<double>(er.nodes + rr.nodes);
@@ -319,6 +292,36 @@ class Pipeline final : public Solver {
     Problem q = p;
     q.robots = {p.robots[r]};
     return q;
+  }
+
+  // Retimes every robot's route of `routes` in one call of `rt`, each on
+  // its own (a team's robot r alone: one robot's times do not constrain
+  // another's; a team's empty routes are left out), `windows` overriding
+  // the visits' own. Adds the stats to `res` under `prefix` and writes the
+  // replaced routes back; true when any was replaced.
+  static bool retime_each_robot(const Retimer& rt, const Problem& p, std::vector<Route>& routes,
+                                std::span<const TimedVisit> windows, const Deadline& deadline, Result& res,
+                                const std::string& prefix) {
+    std::vector<Problem> solos;
+    solos.reserve(routes.size());  // the jobs point into it
+    std::vector<RetimeJob> jobs;
+    std::vector<std::size_t> robot;
+    for (std::size_t r = 0; r < routes.size(); ++r) {
+      if (p.robots.size() > 1 && routes[r].visits.empty()) continue;
+      const Problem* q = &p;
+      if (p.robots.size() > 1) q = &solos.emplace_back(solo(p, r));
+      jobs.push_back({q, &routes[r], windows});
+      robot.push_back(r);
+    }
+    RetimeBatch b = rt.run(jobs, &deadline);
+    add_stats(res, b, prefix);
+    bool replaced = false;
+    for (std::size_t j = 0; j < jobs.size(); ++j)
+      if (b.routes[j].replaced) {
+        routes[robot[j]] = std::move(b.routes[j].route);
+        replaced = true;
+      }
+    return replaced;
   }
 
   const Retimer* retimer(const std::string& name) const {
