@@ -54,8 +54,9 @@ double coin(double v) { return std::isfinite(v) ? v : (v > 0 ? DBL_MAX : -DBL_MA
 struct Watch {
   SteadyClock::time_point end = SteadyClock::time_point::max();
   bool fired = false;
-  bool passed() {
-    if (SteadyClock::now() < end) return false;
+  /// True (and `fired`) once less than `reserve` is left before `end`.
+  bool passed(SteadyClock::duration reserve = SteadyClock::duration::zero()) {
+    if (SteadyClock::now() + reserve < end) return false;
     fired = true;
     return true;
   }
@@ -114,8 +115,8 @@ double seconds(SteadyClock::duration d) { return std::chrono::duration<double>(d
 // kPreprocessPerFirstSolve times what CBC took so far (the preprocessing
 // took 0.55 to 0.65 times the first solve on c102's model, 6,780 rows,
 // whose first solve alone took 0.6 s; with a factor of 1, c109 still ended
-// at 1.14 s). Without this, `cbc` took up to 1.33 s at a 1 s limit. The callback has no user pointer, hence the
-// thread_local state.
+// at 1.14 s). Without this, `cbc` took up to 1.33 s at a 1 s limit. The
+// callback has no user pointer, hence the thread_local state.
 constexpr double kPreprocessPerFirstSolve = 2.0;
 struct CallbackState {
   Watch* watch = nullptr;
@@ -125,14 +126,11 @@ thread_local CallbackState tls_callback;
 int stop_at_deadline(CbcModel*, int where) {
   Watch* w = tls_callback.watch;
   if (!w) return 0;
-  if (where == 1) {
-    const auto now = SteadyClock::now();
-    if (w->end - now < std::chrono::duration_cast<SteadyClock::duration>(kPreprocessPerFirstSolve *
-                                                                         (now - tls_callback.started))) {
-      w->fired = true;
-      return 1;
-    }
-  }
+  if (where == 1)
+    return w->passed(std::chrono::duration_cast<SteadyClock::duration>(
+               kPreprocessPerFirstSolve * (SteadyClock::now() - tls_callback.started)))
+               ? 1
+               : 0;
   return (where == 2 || where == 3) && w->passed() ? 1 : 0;
 }
 
