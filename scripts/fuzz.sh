@@ -10,7 +10,9 @@
 # copied into the repository. A finding (crash, sanitizer report, an exception
 # other than InputError, a message that is not one line) is saved as
 # build/fuzz/findings/TARGET/crash-*; the script then prints how to replay it
-# and exits 1. docs/reliability.md describes the targets.
+# and exits 1. FUZZ_SEED=N fixes libFuzzer's random seed (scripts/test.sh sets
+# 1, so CI's short run is reproducible); unset, every run draws its own.
+# docs/reliability.md describes the targets.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root="$(pwd)"
@@ -24,6 +26,11 @@ for t in "${targets[@]}"; do
   [[ " ${all[*]} " == *" $t "* ]] || { echo "fuzz.sh: unknown target '$t' (known: ${all[*]})" >&2; exit 2; }
 done
 parallel="${FUZZ_PARALLEL:-2}"
+seed_flag=()
+if [ -n "${FUZZ_SEED:-}" ]; then
+  [[ "$FUZZ_SEED" =~ ^[1-9][0-9]*$ ]] || { echo "fuzz.sh: FUZZ_SEED must be a positive integer, got '$FUZZ_SEED'" >&2; exit 2; }
+  seed_flag=(-seed="$FUZZ_SEED")
+fi
 
 echo "== build (fuzz targets in build/debug)"
 ./scripts/build.sh debug --target "${targets[@]/#/fuzz_}"
@@ -64,7 +71,7 @@ run_one() {
   start="$(date +%s)"
   # -timeout: one input taking 10 s is a finding (a hang); -rss_limit_mb: so is 2 GB.
   /usr/bin/time -f "%U %S" -o "$out/logs/$t.time" \
-    "$bin/fuzz_$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+    "$bin/fuzz_$t" "${seed_flag[@]}" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
       -artifact_prefix="$out/findings/$t/" "$out/corpus/$t" "$out/seeds/$t" >"$log" 2>&1 || true
   end="$(date +%s)"
   local cpu execs cov crashes
@@ -76,7 +83,7 @@ run_one() {
     "$cpu" "${execs:-?}" "${cov:-?}" "$(find "$out/corpus/$t" -type f | wc -l)" "$crashes"
 }
 
-echo "== fuzz (${seconds} s per target, $parallel at a time)"
+echo "== fuzz (${seconds} s per target, $parallel at a time, seed ${FUZZ_SEED:-random})"
 pids=()
 for t in "${targets[@]}"; do
   rm -f "$out/findings/$t"/* 2>/dev/null || true

@@ -3,7 +3,7 @@
 # first the Release build (gcc), then scripts/kill-resume.sh (a sweep killed 20 times and
 # resumed), scripts/test-slurm.sh (a real one-node Slurm cluster), then the Debug build
 # (clang, AddressSanitizer + UndefinedBehaviorSanitizer; it holds the libFuzzer targets too):
-# every libFuzzer target for 10 s (scripts/fuzz.sh 10), the suite, and
+# every libFuzzer target for 10 s with a fixed seed (FUZZ_SEED=1 scripts/fuzz.sh 10), the suite, and
 # scripts/check-determinism.sh across the Release and Debug builds.
 #   ./scripts/test.sh            all of it
 #   ./scripts/test.sh release    Release only
@@ -28,7 +28,7 @@ build_preset() { stage "build ($1)"; ./scripts/build.sh "$1"; }
 test_preset() { stage "test ($1)"; ctest --preset "$1" -j "$jobs" --timeout 900; }
 run_preset() { build_preset "$1"; test_preset "$1"; }
 run_slurm() { stage "slurm"; ./scripts/test-slurm.sh; }
-run_fuzz() { stage "fuzz (${FUZZ_SECONDS:-10} s per target)"; ./scripts/fuzz.sh "${FUZZ_SECONDS:-10}"; }
+run_fuzz() { stage "fuzz (${FUZZ_SECONDS:-10} s per target)"; FUZZ_SEED="${FUZZ_SEED:-1}" ./scripts/fuzz.sh "${FUZZ_SECONDS:-10}"; }
 # The stage times are printed on failure too (the stage that failed last).
 trap 'status=$?; if [ $status -ne 0 ]; then stage ""; printf "== stage times until the failure (total %d s)\n%s" "$SECONDS" "$timings"; fi' EXIT
 stage "setup (installs what is missing)"

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "exsched/problem/formats.hpp"
 #include "exsched/problem/generators.hpp"
 #include "exsched/solvers/pipeline/gaps.hpp"
 
@@ -115,7 +116,7 @@ void validate_generator_param(const std::string& generator, const std::string& k
   if (!spec)
     throw InputError(where + ": unknown parameter '" + key + "' of generator '" + generator +
                      "' (known: " + known_params(*f) + ")");
-  const std::string at = where + "." + key;
+  const std::string at = json_field_path(where, key);
   if (spec->kind == Kind::text) {
     if (!value.is_string()) throw InputError(at + ": expected a string, got " + value.dump());
     for (const auto& c : spec->choices)

@@ -29,7 +29,7 @@ void reject_unknown(const Ctx& c, const json& obj, const std::string& where,
     if (known.count(k)) continue;
     std::string ks;
     for (const auto& n : known) ks += (ks.empty() ? "" : ", ") + n;
-    c.fail(where.empty() ? k : where + "." + k, "unknown field (known: " + ks + ")");
+    c.fail(json_field_path(where, k), "unknown field (known: " + ks + ")");
   }
 }
 
@@ -175,7 +175,7 @@ InstanceSource parse_source(const Ctx& c, const json& j, const std::string& wher
       const std::string at = where + ".params";
       std::vector<json> values;
       if (v.is_array()) {
-        if (v.empty()) c.fail(at + "." + k, "empty list");
+        if (v.empty()) c.fail(json_field_path(at, k), "empty list");
         for (const auto& x : v) values.push_back(x);
       } else {
         values.push_back(v);

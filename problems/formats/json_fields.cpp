@@ -9,6 +9,13 @@
 namespace exsched::formats_detail {
 
 std::string join(const std::string& path, std::string_view key) {
+  // A key that is not a plain name (empty, or with a dot, space, quote or
+  // control character) is written as ["..."] in JSON escapes, so every path
+  // reads back unambiguously and stays on one line.
+  const bool plain = !key.empty() && std::all_of(key.begin(), key.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
+  });
+  if (!plain) return path + "[" + json_quoted(key) + "]";
   if (path.empty()) return std::string(key);
   std::string out = path;
   out += '.';
@@ -222,3 +229,7 @@ Json parse_json_text(const std::string& text, const std::string& source) {
 }
 
 }  // namespace exsched::formats_detail
+
+namespace exsched {
+std::string json_field_path(const std::string& path, std::string_view key) { return formats_detail::join(path, key); }
+}  // namespace exsched

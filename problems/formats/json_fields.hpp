@@ -14,7 +14,7 @@ namespace exsched::formats_detail {
 
 using Json = nlohmann::json;
 
-/// "a" + "b" -> "a.b"; "" + "b" -> "b".
+/// "a" + "b" -> "a.b"; "" + "b" -> "b"; "a" + "b c" -> "a[\"b c\"]".
 std::string join(const std::string& path, std::string_view key);
 /// "visits" + 2 -> "visits[2]".
 std::string index(const std::string& path, std::size_t i);

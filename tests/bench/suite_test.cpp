@@ -35,6 +35,8 @@ TEST(BenchSuite, MalformedSuitesGiveOneLineAndExit2) {
       {"wrong format", with("exsched-suite", "exsched-problem"), "format: expected \"exsched-suite\""},
       {"wrong version", with("\"version\": 1", "\"version\": 7"), "version: expected 1"},
       {"unknown field", with("\"name\": \"t\"", "\"name\": \"t\", \"colour\": 3"), "colour: unknown field"},
+      {"unknown field with a line break", with("\"name\": \"t\"", "\"name\": \"t\", \"a\\nb\": 3"),
+       "[\"a\\nb\"]: unknown field"},
       {"no time limit", with(", \"time_limit_s\": 1", ""), "time_limit_s: missing"},
       {"negative time limit", with("\"time_limit_s\": 1", "\"time_limit_s\": -1"), "time_limit_s: -1 is out of range"},
       {"unknown backend", with("\"none\",", "\"no-such-backend\","), "backends[0]: unknown backend 'no-such-backend'"},

@@ -75,6 +75,10 @@ TEST(JsonSchedule, ErrorsNameTheField) {
   EXPECT_EQ(error_of(p, json::parse(R"({"routes": [[{"visit": "T12", "start": 0, "end": 5}]]})")),
             "s.json: routes[0][0].end: unknown field");
   EXPECT_EQ(error_of(p, json::parse(R"({"route": []})")), "s.json: route: unknown field");
+  // A key that is not a plain name is quoted, so the path stays one line and unambiguous.
+  EXPECT_EQ(error_of(p, json::parse(R"({"o\n\\\no": 1})")), R"(s.json: ["o\n\\\no"]: unknown field)");
+  EXPECT_EQ(error_of(p, json::parse(R"({"routes": [[{"visit": "T12", "start": 0, "a.b": 1}]]})")),
+            R"(s.json: routes[0][0]["a.b"]: unknown field)");
   EXPECT_EQ(error_of(p, json::parse(R"({"routes": {}})")), "s.json: routes: expected an array, got object");
   EXPECT_EQ(error_of(p, json::parse(R"({"format": "exsched-solution"})")),
             "s.json: schedule: missing required field");

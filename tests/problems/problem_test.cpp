@@ -142,5 +142,11 @@ TEST(Objectives, SensesAndNames) {
   EXPECT_EQ(paper[2].kind, ObjectiveKind::optional_reward);
 }
 
+TEST(InputError, MessageIsAlwaysOneLine) {
+  const InputError e(std::string("f.txt: name \"a\nb\r\tc\x1b\x7f\" is bad"));
+  EXPECT_STREQ(e.what(), "f.txt: name \"a\\nb\\r\\tc\\x1b\\x7f\" is bad");
+  EXPECT_STREQ(InputError("plain: message").what(), "plain: message");
+}
+
 }  // namespace
 }  // namespace exsched

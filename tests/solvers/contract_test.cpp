@@ -97,8 +97,12 @@ TEST_P(Contract, ValidCheckedDeterministicAndBounded) {
     SCOPED_TRACE(name + " on " + in.name);
     SolveOptions o;
     o.seed = 7;
-    o.node_limit = 40;       // determinism under a node/iteration limit, not a time limit
-    o.time_limit_s = 60.0;   // a safety net only
+    o.node_limit = 40;  // determinism under a node/iteration limit, not a time limit
+    // A safety net only, and large: the pipeline gives each gap a share of
+    // what is left, and cbc stops early when its first LP solve shows the
+    // rest cannot fit, so a tight net made the status depend on the load
+    // (time_limit in one run, node_limit in the other, under the sanitizers).
+    o.time_limit_s = 600.0;
     const Result a = solver->solve(in.problem, o);
     EXPECT_EQ(a.backend, name);
     EXPECT_GE(a.wall_time_s, 0.0);

@@ -3,6 +3,7 @@
 // one-line message naming the file, the line (text formats) or the field (JSON).
 #include <iosfwd>
 #include <string>
+#include <string_view>
 
 #include <nlohmann/json.hpp>
 
@@ -39,6 +40,11 @@ Problem problem_from_json(const nlohmann::json& j, const std::string& source);
 nlohmann::ordered_json schedule_to_json(const Problem& p, const Schedule& s);
 /// Throws InputError naming the field (unknown visit name, bad number ...).
 Schedule schedule_from_json(const Problem& p, const nlohmann::json& j, const std::string& source);
+
+/// The path of member `key` inside `path`, as error messages write it:
+/// "visits[2]" + "reward" -> "visits[2].reward"; a key that is not a plain name
+/// (letters, digits, '_' and '-') is written in JSON quotes: `params["a b"]`.
+std::string json_field_path(const std::string& path, std::string_view key);
 
 /// Parses a whole JSON file; throws InputError "file: line L column C: ..." on syntax errors.
 nlohmann::json read_json_file(const std::string& path);

@@ -25,10 +25,36 @@ constexpr SiteId site_id(std::size_t i) { return static_cast<SiteId>(static_cast
 constexpr VisitId visit_id(std::size_t i) { return static_cast<VisitId>(static_cast<std::int32_t>(i)); }
 
 /// Thrown at the edges only (reading files, building or validating a Problem,
-/// parsing options). `what()` is one line naming the file, line or field.
+/// parsing options). `what()` is one line naming the file, line or field: the
+/// constructor writes line breaks and other control characters as escapes
+/// (`\n`, `\x1b`), so a name read from a file cannot break the line.
 class InputError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit InputError(const std::string& message) : std::runtime_error(one_line(message)) {}
+
+  /// `message` with each byte below 0x20 and 0x7f written as an escape.
+  static std::string one_line(const std::string& message) {
+    static constexpr char kHex[] = "0123456789abcdef";
+    std::string out;
+    out.reserve(message.size());
+    for (const char c : message) {
+      const auto u = static_cast<unsigned char>(c);
+      if (u >= 0x20 && u != 0x7f) {
+        out += c;
+      } else if (c == '\n') {
+        out += "\\n";
+      } else if (c == '\r') {
+        out += "\\r";
+      } else if (c == '\t') {
+        out += "\\t";
+      } else {
+        out += "\\x";
+        out += kHex[u >> 4];
+        out += kHex[u & 0xf];
+      }
+    }
+    return out;
+  }
 };
 
 }  // namespace exsched
