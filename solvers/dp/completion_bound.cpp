@@ -39,7 +39,8 @@ CompletionBound window_bound(const Instance& in) {
   return cb;
 }
 
-CompletionBound backward_bound(const Instance& in, const Deadline& clock, long long label_limit) {
+CompletionBound backward_bound(const Instance& in, const Deadline& clock, long long label_limit,
+                               long long label_budget) {
   CompletionBound cb;
   cb.in_ = &in;
   const auto n = static_cast<std::size_t>(in.n);
@@ -67,7 +68,8 @@ CompletionBound backward_bound(const Instance& in, const Deadline& clock, long l
       if (L < in.e[uv] - kEps) continue;
       const double R = std::min(b.R + in.reward[uv], in.cap_total);
       if (R <= best[uv]) continue;
-      if (static_cast<long long>(heap.size()) >= label_limit) return window_bound(in);
+      if (static_cast<long long>(heap.size()) >= label_limit || (label_budget >= 0 && next >= label_budget))
+        return window_bound(in);
       heap.push({L, R, v, next++});
     }
   }

@@ -28,7 +28,7 @@ namespace {
 
 enum class Add { all, one };
 enum class Scope { route, cycle };
-enum class Algorithm { labeling, pulse };
+enum class Algorithm { automatic, labeling, pulse };
 enum class Backward { automatic, on, off };
 
 struct DpOptions {
@@ -38,7 +38,9 @@ struct DpOptions {
   Scope dssr_memory = Scope::route;
   int ng_size = 0;
   Backward completion_bound = Backward::automatic;
-  Algorithm algorithm = Algorithm::labeling;
+  Algorithm algorithm = Algorithm::automatic;
+  long long auto_labels = 3000;
+  long long auto_backward_labels = 200000;
   int pulse_bound_steps = 200;
   double pulse_bound_share = 0.3;
   long long pulse_entry_pulses = 100000;
@@ -86,7 +88,8 @@ class DpSolver final : public Backend<DpOptions> {
     t.include(primal_start_table(c), &O::start)
         .number("label-limit", &O::label_limit, 1, 1e9,
                 "labels stored at once in one labeling pass (memory: about 60 bytes each); reaching it ends the "
-                "solve with status node_limit, the incumbent and the bound of the last finished pass")
+                "solve with status node_limit, the incumbent and the bound of the last finished pass (algorithm=auto: "
+                "the pulse takes over)")
         .choice("dssr-add", &O::dssr_add, {{"all", Add::all}, {"one", Add::one}},
                 "resources (visits, or mutex groups) a pass's best route repeats that become critical: all of "
                 "them, or the most repeated one")
@@ -101,10 +104,18 @@ class DpSolver final : public Backend<DpOptions> {
                 {{"auto", Backward::automatic}, {"true", Backward::on}, {"false", Backward::off}},
                 "true: prune with the backward bound on the reward still collectable from a visit at a start time "
                 "(false: only the effective windows and the sum of the unused rewards); auto: true with "
-                "algorithm=labeling, false with pulse (its bounding table bounds tighter; docs/defaults.md)")
-        .choice("algorithm", &O::algorithm, {{"labeling", Algorithm::labeling}, {"pulse", Algorithm::pulse}},
-                "labeling (DSSR passes, above) or pulse: a depth-first search over elementary routes with bound, "
-                "window and rollback pruning (docs/dp.md; constant rewards only)")
+                "algorithm=labeling and auto, false with pulse (its bounding table bounds tighter; docs/defaults.md)")
+        .choice("algorithm", &O::algorithm,
+                {{"auto", Algorithm::automatic}, {"labeling", Algorithm::labeling}, {"pulse", Algorithm::pulse}},
+                "labeling (DSSR passes, above), pulse (a depth-first search over elementary routes with bound, "
+                "window and rollback pruning; constant rewards only) or auto: the labeling, handing over to the "
+                "pulse (with its incumbent, bound and completion bound) once it has extended auto-labels labels "
+                "(time-dependent rewards: the labeling alone; docs/dp.md)")
+        .number("auto-labels", &O::auto_labels, 0, 1e12,
+                "algorithm=auto: labels the labeling may extend before the pulse takes over (0: the pulse at once)")
+        .number("auto-backward-labels", &O::auto_backward_labels, 0, 1e12,
+                "algorithm=auto: labels the backward pass of the completion bound may create; a pass that needs "
+                "more is dropped and the pulse takes over at once, with the windows' bound")
         .number("pulse-bound-steps", &O::pulse_bound_steps, 0, 10000,
                 "algorithm=pulse: time steps of the bounding table (the best elementary reward from each visit at "
                 "each step, by the pulse itself; 0: no table, the completion bound alone)")
@@ -167,9 +178,15 @@ Result DpSolver::do_solve(const Problem& p, const SolveOptions& opt, const DpOpt
   res.stats["visits_kept"] = in.n;
   if (in.direct) offer(Schedule{{Route{}}});
 
+  // algorithm=auto with constant rewards: the labeling first, the pulse once
+  // the labeling has used its share (a count of labels, so the handover does
+  // not depend on the machine's speed).
+  const bool portfolio = o.algorithm == Algorithm::automatic && !in.time_dependent;
   const bool backward = o.completion_bound == Backward::on ||
-                        (o.completion_bound == Backward::automatic && o.algorithm == Algorithm::labeling);
-  const dp::CompletionBound cb = backward ? dp::backward_bound(in, clock, o.label_limit) : dp::window_bound(in);
+                        (o.completion_bound == Backward::automatic && o.algorithm != Algorithm::pulse);
+  const dp::CompletionBound cb =
+      backward ? dp::backward_bound(in, clock, o.label_limit, portfolio ? o.auto_backward_labels : -1)
+               : dp::window_bound(in);
   res.stats["backward_labels"] = static_cast<double>(cb.labels());
   res.stats["completion_bound_complete"] = cb.complete() ? 1.0 : 0.0;
   res.stats["backward_time_s"] = clock.elapsed_s();
@@ -201,24 +218,14 @@ Result DpSolver::do_solve(const Problem& p, const SolveOptions& opt, const DpOpt
   int iterations = 0;
   Status status = Status::error;
   std::string message;
-  const dp::PassLimits lim{&clock, o.label_limit, opt.node_limit, &nodes};
-  if (o.algorithm == Algorithm::pulse && bound != dp::kNone) {
-    const dp::PulseResult pr = dp::pulse_search(
-        in, cb, inc, opt.relative_gap, {&clock, opt.node_limit, &nodes, o.pulse_bound_steps, o.pulse_bound_share,
-                  o.pulse_entry_pulses, o.pulse_probe_ratio});
-    status = pr.end == dp::PassEnd::done ? (inc.has ? Status::optimal : Status::infeasible)
-             : pr.end == dp::PassEnd::time_limit ? Status::time_limit : Status::node_limit;
-    if (pr.end != dp::PassEnd::done) bound = std::min(bound, pr.bound);
-    res.stats["pulse_pruned_bound"] = static_cast<double>(pr.pruned_bound);
-    res.stats["pulse_pruned_rollback"] = static_cast<double>(pr.pruned_rollback);
-    res.stats["pulse_pruned_window"] = static_cast<double>(pr.pruned_window);
-    res.stats["pulse_bounding_pulses"] = static_cast<double>(pr.bounding_pulses);
-    res.stats["pulse_table_entries"] = pr.table_entries;
-    res.stats["pulse_probes"] = static_cast<double>(pr.probes);
-    res.stats["pulse_probe_pulses"] = static_cast<double>(pr.probe_pulses);
-    res.stats["pulse_bounding_time_s"] = pr.bounding_time_s;
-  }
-  while (o.algorithm == Algorithm::labeling && bound != dp::kNone) {
+  // The labeling's node limit: the user's, or the handover point if that comes first.
+  const bool labeling_first = o.algorithm != Algorithm::pulse && !(portfolio && backward && !cb.complete());
+  const long long labeling_nodes =
+      !portfolio ? opt.node_limit
+                 : (opt.node_limit >= 0 ? std::min<long long>(opt.node_limit, o.auto_labels) : o.auto_labels);
+  const dp::PassLimits lim{&clock, o.label_limit, labeling_nodes, &nodes};
+  bool handover = portfolio && !labeling_first;
+  while (labeling_first && bound != dp::kNone) {
     if (clock.expired()) {
       status = Status::time_limit;
       break;
@@ -227,6 +234,12 @@ Result DpSolver::do_solve(const Problem& p, const SolveOptions& opt, const DpOpt
                                                 : dp::label_pass(in, cb, mem, inc, opt.relative_gap, lim);
     created += pr.created, dominated += pr.dominated, pruned += pr.pruned, peak = std::max(peak, pr.peak);
     if (pr.end != dp::PassEnd::done) {
+      // The handover: the labeling's share or its store is used up, the user's limits are not.
+      if (portfolio && (pr.end == dp::PassEnd::label_limit || pr.end == dp::PassEnd::node_limit) &&
+          (opt.node_limit < 0 || nodes < opt.node_limit)) {
+        handover = true;
+        break;
+      }
       status = pr.end == dp::PassEnd::time_limit ? Status::time_limit : Status::node_limit;
       if (pr.end == dp::PassEnd::label_limit)
         message = "label budget reached (label-limit " + std::to_string(o.label_limit) + ") in pass " +
@@ -268,6 +281,26 @@ Result DpSolver::do_solve(const Problem& p, const SolveOptions& opt, const DpOpt
     log(opt.log_level, LogLevel::info,
         "dp: pass " + std::to_string(iterations) + " bound " + std::to_string(pass_bound) + ", resources added " +
             std::to_string(critical));
+  }
+  if (portfolio) {
+    res.stats["auto_handover"] = handover ? 1.0 : 0.0;
+    res.stats["auto_labeling_time_s"] = clock.elapsed_s();
+  }
+  if ((o.algorithm == Algorithm::pulse || handover) && bound != dp::kNone) {
+    const dp::PulseResult pr = dp::pulse_search(
+        in, cb, inc, opt.relative_gap, {&clock, opt.node_limit, &nodes, o.pulse_bound_steps, o.pulse_bound_share,
+                  o.pulse_entry_pulses, o.pulse_probe_ratio});
+    status = pr.end == dp::PassEnd::done ? (inc.has ? Status::optimal : Status::infeasible)
+             : pr.end == dp::PassEnd::time_limit ? Status::time_limit : Status::node_limit;
+    if (pr.end != dp::PassEnd::done) bound = std::min(bound, pr.bound);
+    res.stats["pulse_pruned_bound"] = static_cast<double>(pr.pruned_bound);
+    res.stats["pulse_pruned_rollback"] = static_cast<double>(pr.pruned_rollback);
+    res.stats["pulse_pruned_window"] = static_cast<double>(pr.pruned_window);
+    res.stats["pulse_bounding_pulses"] = static_cast<double>(pr.bounding_pulses);
+    res.stats["pulse_table_entries"] = pr.table_entries;
+    res.stats["pulse_probes"] = static_cast<double>(pr.probes);
+    res.stats["pulse_probe_pulses"] = static_cast<double>(pr.probe_pulses);
+    res.stats["pulse_bounding_time_s"] = pr.bounding_time_s;
   }
   if (bound == dp::kNone) status = Status::infeasible;
 

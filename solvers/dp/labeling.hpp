@@ -73,7 +73,8 @@ class CompletionBound {
   long long labels() const { return labels_; }
 
  private:
-  friend CompletionBound backward_bound(const Instance& in, const Deadline& clock, long long label_limit);
+  friend CompletionBound backward_bound(const Instance& in, const Deadline& clock, long long label_limit,
+                                        long long label_budget);
   friend CompletionBound window_bound(const Instance& in);
   const Instance* in_ = nullptr;
   bool complete_ = false;
@@ -81,7 +82,10 @@ class CompletionBound {
   std::vector<std::vector<std::pair<double, double>>> front_;  // per visit: (L descending, R ascending)
 };
 
-CompletionBound backward_bound(const Instance& in, const Deadline& clock, long long label_limit);
+/// `label_limit` caps the labels held at once, `label_budget` (-1: none) the
+/// labels created; either reached, or the clock, gives the window bound.
+CompletionBound backward_bound(const Instance& in, const Deadline& clock, long long label_limit,
+                               long long label_budget = -1);
 /// The bound without the backward pass (option completion-bound=false).
 CompletionBound window_bound(const Instance& in);
 

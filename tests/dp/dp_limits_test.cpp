@@ -45,7 +45,9 @@ TEST(DpLimits, LabelBudgetIsHonouredWithAValidIncumbentAndBound) {
   for (const char* start : {"ils", "none"}) {
     for (long long limit : {1LL, 50LL, 400LL}) {
       SCOPED_TRACE(std::string(start) + " " + std::to_string(limit));
-      const Result r = run_dp(p, {{"label-limit", std::to_string(limit)}, {"primal-start", start}});
+      // (algorithm=auto hands over to the pulse at the label budget: dp_auto_test.cpp.)
+      const Result r =
+          run_dp(p, {{"algorithm", "labeling"}, {"label-limit", std::to_string(limit)}, {"primal-start", start}});
       ASSERT_EQ(r.status, Status::node_limit) << r.message;
       EXPECT_NE(r.message.find("label budget"), std::string::npos) << r.message;
       expect_valid(p, r);  // at least the empty route
@@ -99,7 +101,7 @@ TEST(DpLimits, SameSeedSameResult) {
 TEST(DpLimits, TheCallersIncumbentIsUsedWhenValid) {
   const Problem p = medium();
   SolveOptions o;
-  o.params = {{"primal-start", "none"}, {"label-limit", "1"}};
+  o.params = {{"algorithm", "labeling"}, {"primal-start", "none"}, {"label-limit", "1"}};
   o.incumbent = make_gap_solver("ils")->solve(p, {}).schedule;
   const double given = check(p, *o.incumbent).objective.at(0);
   const Result r = make_gap_solver("dp")->solve(p, o);
