@@ -12,6 +12,9 @@
 # build/fuzz/findings/TARGET/crash-*; the script then prints how to replay it
 # and exits 1. FUZZ_SEED=N fixes libFuzzer's random seed (scripts/test.sh sets
 # 1, so CI's short run is reproducible); unset, every run draws its own.
+# FUZZ_TIMEOUT (default 10) is the wall-clock seconds one input may take
+# before libFuzzer calls it a hang; raise it for a long run beside other
+# work (under nice, 10 s of wall time can be a fraction of a CPU second).
 # docs/reliability.md describes the targets.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -26,6 +29,8 @@ for t in "${targets[@]}"; do
   [[ " ${all[*]} " == *" $t "* ]] || { echo "fuzz.sh: unknown target '$t' (known: ${all[*]})" >&2; exit 2; }
 done
 parallel="${FUZZ_PARALLEL:-2}"
+timeout="${FUZZ_TIMEOUT:-10}"
+[[ "$timeout" =~ ^[1-9][0-9]*$ ]] || { echo "fuzz.sh: FUZZ_TIMEOUT must be a positive integer, got '$timeout'" >&2; exit 2; }
 seed_flag=()
 if [ -n "${FUZZ_SEED:-}" ]; then
   [[ "$FUZZ_SEED" =~ ^[1-9][0-9]*$ ]] || { echo "fuzz.sh: FUZZ_SEED must be a positive integer, got '$FUZZ_SEED'" >&2; exit 2; }
@@ -69,9 +74,9 @@ run_one() {
   mkdir -p "$out/corpus/$t" "$out/findings/$t" "$out/logs"
   local start end
   start="$(date +%s)"
-  # -timeout: one input taking 10 s is a finding (a hang); -rss_limit_mb: so is 2 GB.
+  # -timeout: one input taking FUZZ_TIMEOUT s is a finding (a hang); -rss_limit_mb: so is 2 GB.
   /usr/bin/time -f "%U %S" -o "$out/logs/$t.time" \
-    "$bin/fuzz_$t" "${seed_flag[@]}" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+    "$bin/fuzz_$t" "${seed_flag[@]}" -max_total_time="$seconds" -timeout="$timeout" -rss_limit_mb=2048 -print_final_stats=1 \
       -artifact_prefix="$out/findings/$t/" "$out/corpus/$t" "$out/seeds/$t" >"$log" 2>&1 || true
   end="$(date +%s)"
   local cpu execs cov crashes

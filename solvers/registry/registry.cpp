@@ -31,7 +31,7 @@ const std::vector<BackendInfo>& backends() {
       {"mip", "our branch-and-bound on LP relaxations (own dual simplex on Eigen / SuiteSparse KLU; subtour, clique, path and c-MIR cuts; reliability branching) on the gap orienteering MIP (docs/mip.md)", gap, exact, no_start, EXSCHED_FACTORY(make_mip)},
       {"cbc", "CBC 2.10 (one thread) on the same gap orienteering MIP (one robot or a team of identical robots)", gap, exact, no_start, EXSCHED_FACTORY(make_cbc)},
       {"glpk", "GLPK glp_intopt on the same gap orienteering MIP (one robot or a team of identical robots)", gap, exact, no_start, EXSCHED_FACTORY(make_glpk)},
-      {"dp", "exact labeling (dynamic programming over partial routes) with decremental state-space relaxation; constant and time-dependent rewards; the TSPTW exactly (docs/dp.md)", gap, exact, no_start, EXSCHED_FACTORY(make_dp)},
+      {"dp", "exact labeling (dynamic programming over partial routes) with decremental state-space relaxation, handing over to a pulse search (depth-first, with bounds) once the labels grow (algorithm=auto); constant and time-dependent rewards; the TSPTW exactly (docs/dp.md)", gap, exact, no_start, EXSCHED_FACTORY(make_dp)},
       {"nearest", "example backend (docs/adding-a-backend.md): nearest feasible visit next", gap, heuristic, no_start, EXSCHED_FACTORY(make_nearest)},
   };
   return list;
