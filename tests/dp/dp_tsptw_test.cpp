@@ -14,9 +14,12 @@
 #include <vector>
 
 #include "dp_support.hpp"
+#include "exsched/mip/reference.hpp"
 #include "exsched/problem/formats.hpp"
+#include "exsched/problem/generators.hpp"
 #include "exsched/solvers/registry.hpp"
 #include "test_support.hpp"
+#include "tsptw_mip.hpp"
 
 namespace exsched::dp {
 namespace {
@@ -133,6 +136,59 @@ TEST(DpTsptw, EqualsTheBruteForceMinimumAndProvesInfeasibility) {
   }
   EXPECT_GE(solved, 40);      // the seeds give both kinds, many of each
   EXPECT_GE(infeasible, 5);
+}
+
+// The same TSPTW as a MIP (tsptw_mip.hpp), solved by CBC and GLPK: where
+// they prove an optimum, dp's equals it, and where they prove
+// infeasibility, so does dp. On the random instances above (4 to 7 visits)
+// and on generated instances of 20 customers (tsptw-random, windows 20 and
+// 40 wide), where dp proves in milliseconds and CBC within its 60 s.
+TEST(DpTsptw, EqualsCbcAndGlpkOnTheSameMip) {
+  std::vector<Problem> set;
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+    Problem p = random_tsptw(seed + 500, 4 + static_cast<int>(seed % 4), seed % 2 ? 6 : 25);
+    if (each_visit_fits_alone(p)) set.push_back(std::move(p));
+  }
+  const int generated = exsched::testing::kSanitizerBuild ? 1 : 4;
+  for (int k = 0; k < generated; ++k) {
+    TsptwRandomParams g;
+    g.seed = static_cast<std::uint64_t>(k + 1);
+    g.visits = 20;
+    g.width = k % 2 ? 40.0 : 20.0;
+    set.push_back(generate_tsptw_random(g));
+  }
+  int proven = 0, infeasible = 0, large = 0;
+  for (const Problem& p : set) {
+    SCOPED_TRACE(p.name);
+    const Result r = testing::run_dp(p);
+    const testing::TsptwMip m = testing::tsptw_mip(p);
+    if (m.empty_window) {
+      EXPECT_EQ(r.status, Status::infeasible) << r.message;
+      continue;
+    }
+    mip::ReferenceOptions o;
+    o.time_limit_s = 60.0;
+    const std::vector<mip::MipResult> refs = {mip::cbc_solve_mip(m.model, o), mip::glpk_solve_mip(m.model, o)};
+    for (std::size_t s = 0; s < refs.size(); ++s) {
+      const mip::MipResult& ref = refs[s];
+      SCOPED_TRACE(s == 0 ? "cbc" : "glpk");
+      if (ref.status == mip::MipStatus::infeasible) {
+        EXPECT_EQ(r.status, Status::infeasible) << r.message;
+        ++infeasible;
+      } else if (ref.status == mip::MipStatus::optimal) {
+        ASSERT_EQ(r.status, Status::optimal) << r.message;
+        EXPECT_NEAR(r.objective.at(0), ref.objective, 1e-6);
+        ++proven;
+        large += p.visits.size() >= 20;
+      } else if (ref.has_solution && r.status == Status::optimal) {
+        EXPECT_LE(r.objective.at(0), ref.objective + 1e-6) << "an incumbent beats dp's optimum";
+      }
+    }
+  }
+  // (Release: 34 instances, 64 of the 68 reference solves prove an optimum, 4 infeasibility.)
+  EXPECT_GE(proven, 50) << "the references must prove most of the set";
+  EXPECT_GE(infeasible, 4);
+  EXPECT_EQ(large, 2 * generated) << "CBC and GLPK must prove the 20-customer instances";
 }
 
 TEST(DpTsptw, ANodeLimitGivesABoundAtMostTheOptimum) {
