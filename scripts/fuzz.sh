@@ -75,8 +75,9 @@ run_one() {
   local start end
   start="$(date +%s)"
   # -timeout: one input taking FUZZ_TIMEOUT s is a finding (a hang); -rss_limit_mb: so is 2 GB.
+  # -report_slow_units at the same threshold: a slower input that is not yet a hang is not saved.
   /usr/bin/time -f "%U %S" -o "$out/logs/$t.time" \
-    "$bin/fuzz_$t" "${seed_flag[@]}" -max_total_time="$seconds" -timeout="$timeout" -rss_limit_mb=2048 -print_final_stats=1 \
+    "$bin/fuzz_$t" "${seed_flag[@]}" -max_total_time="$seconds" -timeout="$timeout" -report_slow_units="$timeout" -rss_limit_mb=2048 -print_final_stats=1 \
       -artifact_prefix="$out/findings/$t/" "$out/corpus/$t" "$out/seeds/$t" >"$log" 2>&1 || true
   end="$(date +%s)"
   local cpu execs cov crashes
