@@ -15,10 +15,6 @@ namespace exsched::dp {
 namespace {
 
 using mip::testing::brute_force_optimum;
-using mip::testing::GapShape;
-using mip::testing::mixed_shape;
-using mip::testing::random_gap;
-using mip::testing::shape_of;
 using testing::expect_bounds_at_least;
 using testing::expect_valid;
 using testing::medium;
@@ -42,14 +38,7 @@ TEST(DpAuto, EqualsBruteForceWhereverTheLabelingHandsOver) {
   };
   int handed_over = 0, kept = 0, skipped_backward = 0;
   for (int k = 0; k < 160; ++k) {
-    Problem p;
-    if (k < 120) {
-      GapShape g = k < 80 ? shape_of(k) : mixed_shape(k, 8 + k % 6);
-      if (k % 4 == 3) g.traversals = true;
-      p = random_gap(230'000 + static_cast<std::uint64_t>(k), g);
-    } else {
-      p = testing::matrix_gap(250'000 + static_cast<std::uint64_t>(k), 3 + k % 7);
-    }
+    const Problem p = testing::mixed_set_gap(k, 80, 120, 230'000, 250'000);
     SCOPED_TRACE(p.name);
     const double oracle = brute_force_optimum(p);
     ASSERT_GE(oracle, 0.0);

@@ -16,11 +16,7 @@ namespace exsched::dp {
 namespace {
 
 using mip::testing::brute_force_optimum;
-using mip::testing::GapShape;
 using mip::testing::kExact;
-using mip::testing::mixed_shape;
-using mip::testing::random_gap;
-using mip::testing::shape_of;
 using testing::expect_bounds_at_least;
 using testing::expect_valid;
 using testing::large_optw;
@@ -51,14 +47,7 @@ TEST(DpPulse, EqualsBruteForceTheLabelingAndTheMipBackends) {
   };
   int mutex = 0, rollback = 0, probed = 0;
   for (int k = 0; k < 240; ++k) {
-    Problem p;
-    if (k < 160) {
-      GapShape g = k < 100 ? shape_of(k) : mixed_shape(k, 8 + k % 6);
-      if (k % 4 == 3) g.traversals = true;
-      p = random_gap(170'000 + static_cast<std::uint64_t>(k), g);
-    } else {
-      p = testing::matrix_gap(190'000 + static_cast<std::uint64_t>(k), 3 + k % 7);
-    }
+    const Problem p = testing::mixed_set_gap(k, 100, 160, 170'000, 190'000);
     SCOPED_TRACE(p.name);
     for (const Visit& v : p.visits) mutex += v.mutex >= 0;
     const double oracle = brute_force_optimum(p);

@@ -102,4 +102,15 @@ inline Problem matrix_gap(std::uint64_t seed, int visits) {
   return p;
 }
 
+// Gap k of a mixed set: shape_of(k) for k < `shaped`, then mixed_shape
+// (OPTW-like, 8 to 13 visits) for k < `random`, every fourth of those with
+// traversals, then matrix_gap of 3 to 9 visits; seeds random_seed + k and
+// matrix_seed + k.
+inline Problem mixed_set_gap(int k, int shaped, int random, std::uint64_t random_seed, std::uint64_t matrix_seed) {
+  if (k >= random) return matrix_gap(matrix_seed + static_cast<std::uint64_t>(k), 3 + k % 7);
+  mip::testing::GapShape g = k < shaped ? mip::testing::shape_of(k) : mip::testing::mixed_shape(k, 8 + k % 6);
+  if (k % 4 == 3) g.traversals = true;
+  return mip::testing::random_gap(random_seed + static_cast<std::uint64_t>(k), g);
+}
+
 }  // namespace exsched::dp::testing
