@@ -3,7 +3,7 @@
 # preset, clang, ASan + UBSan, -fsanitize=fuzzer) and runs each for SECONDS
 # (default 60), two at a time.
 #   ./scripts/fuzz.sh [SECONDS] [TARGET...]     targets: optw tsptw problem_json
-#                                               solution_json suite_json results_jsonl check
+#                                               solution_json suite_json results_jsonl door_model check
 # Corpora grow in build/fuzz/corpus/TARGET (kept between runs); seeds come from
 # tests/data, tests/fuzz/seeds, suites/, results/ and, when present,
 # ../shared/instances (or $EXSCHED_DATA), linked under build/fuzz/seeds, never
@@ -22,7 +22,7 @@ root="$(pwd)"
 seconds="${1:-60}"
 shift || true
 [[ "$seconds" =~ ^[1-9][0-9]*$ ]] || { echo "fuzz.sh: SECONDS must be a positive integer, got '$seconds'" >&2; exit 2; }
-all=(optw tsptw problem_json solution_json suite_json results_jsonl check)
+all=(optw tsptw problem_json solution_json suite_json results_jsonl door_model check)
 targets=("$@")
 [ ${#targets[@]} -gt 0 ] || targets=("${all[@]}")
 for t in "${targets[@]}"; do
@@ -67,6 +67,7 @@ seed "$out/seeds/results_jsonl"
 for f in results/**/*.jsonl; do  # the first records of each results file (whole files are large)
   head -n 12 "$f" >"$out/seeds/results_jsonl/$(echo "$f" | tr / _)"
 done
+seed "$out/seeds/door_model" tests/data/good/door_model.txt tests/data/bad/door_model_*
 seed "$out/seeds/check"
 
 run_one() {

@@ -13,7 +13,7 @@ target_include_directories(exsched_fuzz_support PUBLIC ${CMAKE_CURRENT_SOURCE_DI
 target_compile_definitions(exsched_fuzz_support PUBLIC EXSCHED_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_link_libraries(exsched_fuzz_support PUBLIC exsched::runner exsched::solvers exsched::problems PRIVATE exsched_warnings)
 
-set(EXSCHED_FUZZ_TARGETS optw tsptw problem_json solution_json suite_json results_jsonl check)
+set(EXSCHED_FUZZ_TARGETS optw tsptw problem_json solution_json suite_json results_jsonl door_model check)
 foreach(t ${EXSCHED_FUZZ_TARGETS})
   add_executable(fuzz_${t} ${t}_fuzz.cpp)
   target_compile_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
