@@ -120,5 +120,31 @@ TEST(TeamSimulation, RejectsTeamSizesOutsideOneTo64) {
   EXPECT_NO_THROW(validate(c));
 }
 
+// A backend that cannot plan an interval (here `nearest`, one robot only, on
+// a two-robot interval without requests, which the pipeline hands to it
+// whole) stops the run with the backend's reason, instead of recording a run
+// of intervals in which every robot stays home.
+TEST(TeamSimulation, ABackendThatCannotPlanTheIntervalStopsTheRun) {
+  SimulationConfig c = team("nearest", 2);
+  c.requests.count = 0;
+  c.intervals = 2;
+  ASSERT_NO_THROW(validate(c));
+  try {
+    (void)run_trial(c, 0, 0);
+    FAIL() << "run_trial planned an interval its backend does not support";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("--algorithms: nearest cannot plan this interval"), std::string::npos) << m;
+    EXPECT_NE(m.find("nearest plans one robot; the problem has 2"), std::string::npos) << m;
+    EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+  }
+  EXPECT_THROW((void)simulate(c), InputError) << "simulate passes the error on from its worker threads";
+  // One robot: the same backend plans the same intervals.
+  c.robots = 1;
+  const std::vector<IntervalRecord> one = run_trial(c, 0, 0);
+  ASSERT_EQ(one.size(), 2u);
+  for (const IntervalRecord& r : one) EXPECT_EQ(r.status, "feasible") << "interval " << r.interval;
+}
+
 }  // namespace
 }  // namespace exsched::sim
