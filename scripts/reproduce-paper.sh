@@ -28,22 +28,10 @@ ALGORITHMS="${ALGORITHMS:-paper,ils}"
 OUT="${OUT:-results/paper}"
 LEARNER_TRIALS="${LEARNER_TRIALS:-10}"
 
-now() { date +%s.%N; }
-elapsed() { awk -v a="$1" -v b="$(now)" 'BEGIN { printf "%.1f", b - a }'; }
+source scripts/simlib.sh
 t_start=$(now)
-build_s=0
-if [ -z "${EXSCHED_CLI:-}" ]; then
-  ./scripts/setup.sh
-  t_build=$(now)
-  ./scripts/build.sh release --target exsched
-  build_s=$(elapsed "$t_build")
-  EXSCHED_CLI=build/release/bin/exsched
-fi
-[ -x "$EXSCHED_CLI" ] || { echo "reproduce-paper: no executable $EXSCHED_CLI" >&2; exit 2; }
-
-# Uncommitted changes to tracked files, read before this script writes its
-# outputs (which are tracked files themselves).
-dirty=$(git status --porcelain --untracked-files=no 2>/dev/null | grep -q . && echo true || echo false)
+need_cli reproduce-paper
+code_state  # before this script writes its outputs
 mkdir -p "$OUT"
 cmd=("$EXSCHED_CLI" simulate --algorithms "$ALGORITHMS" --trials "$TRIALS" --intervals "$INTERVALS"
      --seed "$SEED" --threads "$THREADS" -o "$OUT/simulation.jsonl")
@@ -59,8 +47,6 @@ if [ "$sim_rc" -ne 0 ] && [ "$sim_rc" -ne 1 ]; then
   exit "$sim_rc"
 fi
 
-commit=$(git rev-parse --short=12 HEAD 2>/dev/null || echo unknown)
-cpu=$(grep -m1 'model name' /proc/cpuinfo 2>/dev/null | sed 's/.*: //' || echo unknown)
 cat > "$OUT/run.json" <<JSON
 {"command": "$(printf '%s ' "${cmd[@]}" | sed 's/ $//')",
  "trials": $TRIALS, "intervals": $INTERVALS, "seed": $SEED, "threads": $THREADS,

@@ -33,21 +33,14 @@ SEED="${SEED:-1}"
 THREADS="${THREADS:-$(nproc)}"
 OUT="${OUT:-results/team/simulation}"
 
-now() { date +%s.%N; }
-elapsed() { awk -v a="$1" -v b="$(now)" 'BEGIN { printf "%.1f", b - a }'; }
-if [ -z "${EXSCHED_CLI:-}" ]; then
-  ./scripts/setup.sh
-  ./scripts/build.sh release --target exsched
-  EXSCHED_CLI=build/release/bin/exsched
-fi
-[ -x "$EXSCHED_CLI" ] || { echo "team-simulation: no executable $EXSCHED_CLI" >&2; exit 2; }
+source scripts/simlib.sh
+need_cli team-simulation
 for m in $ROBOTS; do
   [[ "$m" =~ ^[1-9][0-9]*$ ]] || { echo "team-simulation: ROBOTS: '$m' is not a team size" >&2; exit 2; }
 done
 
 # The code's state before the runs write into OUT (which may be in the tree).
-commit=$(git rev-parse --short=12 HEAD 2>/dev/null || echo unknown)
-dirty=$(git status --porcelain --untracked-files=no 2>/dev/null | grep -q . && echo true || echo false)
+code_state
 mkdir -p "$OUT"
 runs=""
 # one_run FILE TRIALS ALGORITHMS [--opt K=V]: a simulate run into OUT/FILE.gz, listed in run.json
@@ -74,7 +67,6 @@ for m in $ROBOTS; do
   fi
 done
 
-cpu=$(grep -m1 'model name' /proc/cpuinfo 2>/dev/null | sed 's/.*: //' || echo unknown)
 cat > "$OUT/run.json" <<JSON
 {"seed": $SEED, "threads": $THREADS, "nproc": $(nproc), "cpu": "$cpu", "commit": "$commit", "dirty_tree": $dirty,
  "date": "$(date -u +%Y-%m-%d)",

@@ -1,0 +1,32 @@
+# Shared by the simulation scripts (reproduce-paper.sh, team-simulation.sh):
+# sourced, not run. Defines
+#   now, elapsed START          wall clock (seconds) and the seconds since START
+#   need_cli NAME               EXSCHED_CLI, or setup.sh + a Release build of the
+#                               program (its wall seconds in build_s); exits 2
+#                               naming NAME when there is no such executable
+#   code_state                  commit, dirty (uncommitted changes to tracked
+#                               files: call it before the script writes its
+#                               outputs, which are tracked files) and cpu
+# The caller has run `cd` to the repository's top and `set -euo pipefail`.
+
+now() { date +%s.%N; }
+elapsed() { awk -v a="$1" -v b="$(now)" 'BEGIN { printf "%.1f", b - a }'; }
+
+need_cli() {
+  build_s=0
+  if [ -z "${EXSCHED_CLI:-}" ]; then
+    ./scripts/setup.sh
+    local t_build
+    t_build=$(now)
+    ./scripts/build.sh release --target exsched
+    build_s=$(elapsed "$t_build")
+    EXSCHED_CLI=build/release/bin/exsched
+  fi
+  [ -x "$EXSCHED_CLI" ] || { echo "$1: no executable $EXSCHED_CLI" >&2; exit 2; }
+}
+
+code_state() {
+  commit=$(git rev-parse --short=12 HEAD 2>/dev/null || echo unknown)
+  dirty=$(git status --porcelain --untracked-files=no 2>/dev/null | grep -q . && echo true || echo false)
+  cpu=$(grep -m1 'model name' /proc/cpuinfo 2>/dev/null | sed 's/.*: //' || echo unknown)
+}
