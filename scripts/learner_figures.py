@@ -56,9 +56,102 @@ def plot(data, key, ylabel, title, path, marker=None):
     plt.close(fig)
 
 
+def eq3_limits(door_counts, minute_counts, seed=12345, repeats=1, requests_per_door=50):
+    """What a learner of Eq. 3's family can reach from as many observations per
+    door, spread over the minutes, as a run gave the robot: the run's per-door
+    counts (`door_counts`, each used `repeats` times) and its observations per
+    minute (`minute_counts`, the share of each minute; uniform inside it).
+    Synthetic doors (numpy generator, fixed seed): truths uniform in Eq. 3's
+    box, observations drawn from them, then two estimates per door:
+    - mle: the maximum of the gaussian learner's objective (docs/learning.md:
+      the likelihood plus its 0.5 pseudo-observations at the prior mean
+      curve), from the best point of a grid (a 6, mu 61, sigma 31 values)
+      refined by L-BFGS-B in the box;
+    - bayes: the posterior mean curve under the uniform prior on the box
+      (the distribution the truths are drawn from), by the same grid.
+    Each is scored as the simulation scores a learner: the mean |estimate -
+    truth| over whole minutes 0..30 and the Section 6.3.2 test
+    (`requests_per_door` windows of 5 to 30 minutes per door, the estimate's
+    best whole minute, the earliest on ties, against the truth's best).
+    Returns {"mle": (error, success, its standard error over doors), "bayes":
+    (the same), "doors": n, "observations_per_door": mean}."""
+    import numpy as np
+    from scipy.optimize import minimize
+
+    rng = np.random.default_rng(seed)
+    counts = np.tile(np.asarray(door_counts, dtype=int), repeats)
+    share = np.asarray(minute_counts, dtype=float)
+    share /= share.sum()
+    minutes = np.arange(31.0)
+    lo, hi = np.array([0.75, 0.0, 2.0]), np.array([1.0, 30.0, 17.0])
+    grid = np.array(np.meshgrid(np.linspace(0.75, 1, 6), np.linspace(0, 30, 61), np.linspace(2, 17, 31),
+                                indexing="ij")).reshape(3, -1).T
+
+    def curve(th, t):  # th: (..., 3) parameters, t: times -> (..., len(t))
+        th = np.atleast_2d(th)
+        return th[:, 0:1] * np.exp(-((t[None, :] - th[:, 1:2]) ** 2) / (2 * th[:, 2:3] ** 2))
+
+    prior = curve(grid, minutes).mean(axis=0)  # Eq. 3's mean curve over the box
+    w_prior = 0.5 / 31.0
+    grid_m = curve(grid, minutes)
+
+    def loglik(pt, pm, y):  # pt: (k, n) at the observations, pm: (k, 31) at the minutes
+        pt, pm = np.clip(pt, 1e-9, 1 - 1e-9), np.clip(pm, 1e-9, 1 - 1e-9)
+        return ((y * np.log(pt) + (1 - y) * np.log1p(-pt)).sum(axis=1)
+                + w_prior * (prior * np.log(pm) + (1 - prior) * np.log1p(-pm)).sum(axis=1))
+
+    err = {"mle": [], "bayes": []}
+    got = {"mle": [], "bayes": []}  # per door: the test's reward and the best possible
+    best = []
+    for n in counts:
+        truth = lo + rng.random(3) * (hi - lo)
+        t = rng.choice(share.size, size=n, p=share) + rng.random(n)
+        y = (rng.random(n) < curve(truth, t)[0]).astype(float)
+        ll = loglik(curve(grid, t), grid_m, y)
+        r = minimize(lambda th: -loglik(curve(th, t), curve(th, minutes), y)[0], grid[ll.argmax()],
+                     method="L-BFGS-B", bounds=list(zip(lo, hi)))
+        mle = curve(r.x if r.fun <= -ll.max() else grid[ll.argmax()], minutes)[0]
+        post = np.exp(ll - ll.max())
+        bayes = post @ grid_m / post.sum()
+        true_m = curve(truth, minutes)[0]
+        for name, est in (("mle", mle), ("bayes", bayes)):
+            err[name].append(np.abs(est - true_m).mean())
+        length = rng.uniform(5.0, 30.0, requests_per_door)
+        opening = rng.uniform(0.0, 1.0, requests_per_door) * (30.0 - length)
+        inside = (minutes[None, :] >= np.ceil(opening)[:, None]) & (minutes[None, :] <= (opening + length)[:, None])
+        best.append(np.where(inside, true_m, -1.0).max(axis=1).sum())
+        for name, est in (("mle", mle), ("bayes", bayes)):
+            got[name].append(true_m[np.where(inside, est, -1.0).argmax(axis=1)].sum())
+
+    def ratio(g):  # sum g / sum best, and its standard error over doors (delta method)
+        g, b = np.asarray(g), np.asarray(best)
+        r = g.sum() / b.sum()
+        return float(r), float(np.std(g - r * b, ddof=1) / np.sqrt(g.size) / b.mean())
+
+    out = {k: (float(np.mean(err[k])),) + ratio(got[k]) for k in err}
+    out["doors"] = int(counts.size)
+    out["observations_per_door"] = float(counts.mean())
+    return out
+
+
 def fmt(m_s, digits=3):
     m, s = m_s
     return f"{m:.{digits}f} ± {s:.{digits}f}"
+
+
+def observation_counts(data, key):
+    """Over the trials of `key` in data, the observations per door (every
+    trial's doors, one after the other) and per minute (summed), from each
+    trial's last record; None when a trial has none."""
+    doors, minutes = [], None
+    for recs in (data.get(key) or {}).values():
+        r = recs[max(recs)]
+        if not r.get("door_observations") or not r.get("minute_observations"):
+            return None
+        doors += r["door_observations"]
+        m = r["minute_observations"]
+        minutes = m if minutes is None else [x + y for x, y in zip(minutes, m)]
+    return (doors, minutes) if doors else None
 
 
 def main():
@@ -123,6 +216,23 @@ def main():
         L.append(f"- gaussian on the Eq. 3 truth, informed: model error {e:.4f} "
                  f"({'below' if e < KERNEL_FLOOR else 'not below'} Eq. 4's floor {KERNEL_FLOOR}), "
                  f"success rate {s:.4f} ({'at least' if s >= 0.99 else 'below'} 0.99).")
+    counts = observation_counts(data, ("eq3", "gaussian", "informed"))
+    if g and counts:
+        lim = eq3_limits(*counts)
+        L.append(f"  - What Eq. 3's family can reach from as many observations per door "
+                 f"({lim['observations_per_door']:.1f} on average) and minute as this run gave "
+                 f"(`eq3_limits`: {lim['doors']} synthetic doors, one per door of every trial): the learner's "
+                 f"maximum-likelihood fit, model "
+                 f"error {lim['mle'][0]:.4f} and success rate {lim['mle'][1]:.4f} ± {lim['mle'][2]:.4f} "
+                 f"(one standard error over doors); the Bayes posterior mean under Eq. 3's uniform box, "
+                 f"{lim['bayes'][0]:.4f} and {lim['bayes'][1]:.4f} ± {lim['bayes'][2]:.4f}. The simulated "
+                 f"learner's error is {e - lim['mle'][0]:+.4f}"
+                 + (f" and its success rate {s - lim['mle'][1]:+.4f}" if s == s else "") +
+                 f" from that fit's: with this much data, 0.99 is "
+                 + ("within two standard errors of" if abs(lim['mle'][1] - 0.99) <= 2 * lim['mle'][2]
+                    else "above" if lim['mle'][1] < 0.99 else "below") +
+                 " what maximum likelihood in Eq. 3's family reaches (synthetic doors: observation times "
+                 "independent and uniform within each minute, a kinder spread than a robot's passes).")
     gu = get("eq3", "gaussian", "uninformed")
     if gu:
         (e, _), (s, _) = gu

@@ -9,7 +9,7 @@ PACKAGES=(
   libbenchmark-dev libgtest-dev libgmock-dev libcli11-dev nlohmann-json3-dev
   coinor-libcbc-dev coinor-libclp-dev coinor-libcgl-dev coinor-libosi-dev coinor-libcoinutils-dev
   libglpk-dev glpk-utils
-  python3-matplotlib parallel
+  python3-matplotlib python3-scipy parallel
   clang libclang-rt-14-dev time
 )
 
