@@ -17,6 +17,7 @@ Standard deviations are over trials (sample std, ddof = 1).
 """
 import csv
 import os
+import time
 
 import matplotlib
 
@@ -155,6 +156,7 @@ def observation_counts(data, key):
 
 
 def main():
+    started = time.time()
     run, out, data = simrecords.load_runs("learner_figures", __doc__, lambda r: (r["truth"], r["learner"], r["algorithm"]), required=("learner", "truth"))
 
     plot(data, "model_error", "mean |learned - true| probability",
@@ -197,7 +199,7 @@ def main():
           f"- schedules rejected by the checker: **{sum(r[10] for r in rows)}**",
           f"- wall time of the learner runs: **{sum(r['wall_s'] for r in run['runs']):.1f} s**; "
           f"of the whole reproduction (build, the paper's runs and figures, these runs and figures): "
-          f"**{run.get('total_wall_s', float('nan')):.1f} s**", ""]
+          "@TOTAL@", ""]
     L += ["## After the last interval (mean ± one std over trials)", "",
           "| truth | learner | algorithm | trials | model error | success rate | observations |",
           "|---|---|---|---|---|---|---|"]
@@ -252,6 +254,9 @@ def main():
         best = min((l for l in LEARNERS if get("two-bump", l, "informed")),
                    key=lambda l: get("two-bump", l, "informed")[0][0])
         L.append(f"The learner with the lowest informed error on the two-bump truth: {best}.")
+    # The reproduction's wall time up to this script (run.json), then this script's own.
+    total = run.get("total_wall_s", float("nan")) + time.time() - started
+    L = [line.replace("@TOTAL@", f"**{total:.1f} s**") for line in L]
     simrecords.write_readme("learner_figures", out, L, run, "learners_error.png, learners_success.png, learners.csv")
 
 
