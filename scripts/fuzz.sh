@@ -15,6 +15,10 @@
 # FUZZ_TIMEOUT (default 10) is the wall-clock seconds one input may take
 # before libFuzzer calls it a hang; raise it for a long run beside other
 # work (under nice, 10 s of wall time can be a fraction of a CPU second).
+# FUZZ_CPU=N repeats each target's run of SECONDS (on its grown corpus; with
+# FUZZ_SEED, run k has seed FUZZ_SEED + k) until the runs have used N CPU
+# seconds: a CPU budget that holds on a shared machine. The line per target
+# gives the totals over its runs.
 # docs/reliability.md describes the targets.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -31,11 +35,11 @@ done
 parallel="${FUZZ_PARALLEL:-2}"
 timeout="${FUZZ_TIMEOUT:-10}"
 [[ "$timeout" =~ ^[1-9][0-9]*$ ]] || { echo "fuzz.sh: FUZZ_TIMEOUT must be a positive integer, got '$timeout'" >&2; exit 2; }
-seed_flag=()
 if [ -n "${FUZZ_SEED:-}" ]; then
   [[ "$FUZZ_SEED" =~ ^[1-9][0-9]*$ ]] || { echo "fuzz.sh: FUZZ_SEED must be a positive integer, got '$FUZZ_SEED'" >&2; exit 2; }
-  seed_flag=(-seed="$FUZZ_SEED")
 fi
+cpu_target="${FUZZ_CPU:-0}"
+[[ "$cpu_target" =~ ^[0-9]+$ ]] || { echo "fuzz.sh: FUZZ_CPU must be a whole number of CPU seconds, got '$cpu_target'" >&2; exit 2; }
 
 echo "== build (fuzz targets in build/debug)"
 ./scripts/build.sh debug --target "${targets[@]/#/fuzz_}"
@@ -70,27 +74,44 @@ done
 seed "$out/seeds/door_model" tests/data/good/door_model.txt tests/data/bad/door_model_*
 seed "$out/seeds/check"
 
+# run_one TARGET: runs of SECONDS each on the target's corpus, one, or with
+# FUZZ_CPU until they have used that many CPU seconds (or made a finding);
+# prints one line with the totals over the runs.
 run_one() {
   local t="$1" log="$out/logs/$1.log"
   mkdir -p "$out/corpus/$t" "$out/findings/$t" "$out/logs"
-  local start end
+  local start end cpu=0 execs=0 runs=0 cov="" crashes=0 run_cpu run_execs chunk_seed=()
   start="$(date +%s)"
-  # -timeout: one input taking FUZZ_TIMEOUT s is a finding (a hang); -rss_limit_mb: so is 2 GB.
-  # -report_slow_units at the same threshold: a slower input that is not yet a hang is not saved.
-  /usr/bin/time -f "%U %S" -o "$out/logs/$t.time" \
-    "$bin/fuzz_$t" "${seed_flag[@]}" -max_total_time="$seconds" -timeout="$timeout" -report_slow_units="$timeout" -rss_limit_mb=2048 -print_final_stats=1 \
-      -artifact_prefix="$out/findings/$t/" "$out/corpus/$t" "$out/seeds/$t" >"$log" 2>&1 || true
+  : >"$log"
+  while :; do
+    # A fixed FUZZ_SEED gives run k the seed FUZZ_SEED + k: reproducible, and not the same mutations again.
+    [ -z "${FUZZ_SEED:-}" ] || chunk_seed=(-seed="$((FUZZ_SEED + runs))")
+    # -timeout: one input taking FUZZ_TIMEOUT s is a finding (a hang); -rss_limit_mb: so is 2 GB.
+    # -report_slow_units at the same threshold: a slower input that is not yet a hang is not saved.
+    /usr/bin/time -f "%U %S" -o "$out/logs/$t.time" \
+      "$bin/fuzz_$t" "${chunk_seed[@]}" -max_total_time="$seconds" -timeout="$timeout" -report_slow_units="$timeout" -rss_limit_mb=2048 -print_final_stats=1 \
+        -artifact_prefix="$out/findings/$t/" "$out/corpus/$t" "$out/seeds/$t" >"$log.run" 2>&1 || true
+    cat "$log.run" >>"$log"
+    runs=$((runs + 1))
+    run_cpu="$(awk '{printf "%.0f", $1 + $2}' "$out/logs/$t.time" 2>/dev/null || echo 0)"
+    run_execs="$(sed -n 's/^stat::number_of_executed_units: *//p' "$log.run" | tail -1)"
+    cpu=$((cpu + run_cpu)) execs=$((execs + ${run_execs:-0}))
+    cov="$(grep -o 'cov: [0-9]*' "$log.run" | tail -1 | cut -d' ' -f2)"
+    crashes=$(find "$out/findings/$t" -type f | wc -l)
+    [ "$crashes" -eq 0 ] && [ "$cpu" -lt "$cpu_target" ] || break
+  done
+  rm -f "$log.run"
   end="$(date +%s)"
-  local cpu execs cov crashes
-  cpu="$(awk '{printf "%.0f", $1 + $2}' "$out/logs/$t.time" 2>/dev/null || echo '?')"
-  execs="$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)"
-  cov="$(grep -o 'cov: [0-9]*' "$log" | tail -1 | cut -d' ' -f2)"
-  crashes=$(find "$out/findings/$t" -type f | wc -l)
-  printf 'fuzz %-14s %4ss wall %5ss cpu  %9s execs  cov %5s  corpus %5s  findings %s\n' "$t" "$((end - start))" \
-    "$cpu" "${execs:-?}" "${cov:-?}" "$(find "$out/corpus/$t" -type f | wc -l)" "$crashes"
+  printf 'fuzz %-14s %4ss wall %5ss cpu  %9s execs  cov %5s  corpus %5s  findings %s%s\n' "$t" "$((end - start))" \
+    "$cpu" "$execs" "${cov:-?}" "$(find "$out/corpus/$t" -type f | wc -l)" "$crashes" \
+    "$([ "$runs" -gt 1 ] && echo "  ($runs runs)")"
 }
 
-echo "== fuzz (${seconds} s per target, $parallel at a time, seed ${FUZZ_SEED:-random})"
+if [ "$cpu_target" -gt 0 ]; then
+  echo "== fuzz (runs of ${seconds} s until each target has used ${cpu_target} CPU s, $parallel at a time, seed ${FUZZ_SEED:-random})"
+else
+  echo "== fuzz (${seconds} s per target, $parallel at a time, seed ${FUZZ_SEED:-random})"
+fi
 pids=()
 for t in "${targets[@]}"; do
   rm -f "$out/findings/$t"/* 2>/dev/null || true
