@@ -80,7 +80,7 @@ seed "$out/seeds/check"
 run_one() {
   local t="$1" log="$out/logs/$1.log"
   mkdir -p "$out/corpus/$t" "$out/findings/$t" "$out/logs"
-  local start end cpu=0 execs=0 runs=0 cov="" crashes=0 run_cpu run_execs chunk_seed=()
+  local start end cpu_ms=0 execs=0 runs=0 cov="" crashes=0 run_ms run_execs chunk_seed=()
   start="$(date +%s)"
   : >"$log"
   while :; do
@@ -88,22 +88,26 @@ run_one() {
     [ -z "${FUZZ_SEED:-}" ] || chunk_seed=(-seed="$((FUZZ_SEED + runs))")
     # -timeout: one input taking FUZZ_TIMEOUT s is a finding (a hang); -rss_limit_mb: so is 2 GB.
     # -report_slow_units at the same threshold: a slower input that is not yet a hang is not saved.
-    /usr/bin/time -f "%U %S" -o "$out/logs/$t.time" \
+    rm -f "$out/logs/$t.time"
+    # -q: no "Command exited with non-zero status" line before the times (a finding exits non-zero).
+    /usr/bin/time -q -f "%U %S" -o "$out/logs/$t.time" \
       "$bin/fuzz_$t" "${chunk_seed[@]}" -max_total_time="$seconds" -timeout="$timeout" -report_slow_units="$timeout" -rss_limit_mb=2048 -print_final_stats=1 \
         -artifact_prefix="$out/findings/$t/" "$out/corpus/$t" "$out/seeds/$t" >"$log.run" 2>&1 || true
     cat "$log.run" >>"$log"
     runs=$((runs + 1))
-    run_cpu="$(awk '{printf "%.0f", $1 + $2}' "$out/logs/$t.time" 2>/dev/null || echo 0)"
+    # CPU milliseconds of the run (0 when time wrote nothing: the run then ends the loop below).
+    run_ms="$(awk 'END { if (NF >= 2) printf "%d", ($1 + $2) * 1000; else print 0 }' "$out/logs/$t.time" 2>/dev/null || echo 0)"
     run_execs="$(sed -n 's/^stat::number_of_executed_units: *//p' "$log.run" | tail -1)"
-    cpu=$((cpu + run_cpu)) execs=$((execs + ${run_execs:-0}))
-    cov="$(grep -o 'cov: [0-9]*' "$log.run" | tail -1 | cut -d' ' -f2)"
+    cpu_ms=$((cpu_ms + run_ms)) execs=$((execs + ${run_execs:-0}))
+    cov="$(grep -o 'cov: [0-9]*' "$log.run" | tail -1 | cut -d' ' -f2 || true)"
     crashes=$(find "$out/findings/$t" -type f | wc -l)
-    [ "$crashes" -eq 0 ] && [ "$cpu" -lt "$cpu_target" ] || break
+    # Go on while there is no finding, the budget is not spent, and the run fuzzed at all.
+    [ "$crashes" -eq 0 ] && [ "$cpu_ms" -lt $((cpu_target * 1000)) ] && [ "${run_execs:-0}" -gt 0 ] && [ "$run_ms" -gt 0 ] || break
   done
   rm -f "$log.run"
   end="$(date +%s)"
   printf 'fuzz %-14s %4ss wall %5ss cpu  %9s execs  cov %5s  corpus %5s  findings %s%s\n' "$t" "$((end - start))" \
-    "$cpu" "$execs" "${cov:-?}" "$(find "$out/corpus/$t" -type f | wc -l)" "$crashes" \
+    "$(( (cpu_ms + 500) / 1000 ))" "$execs" "${cov:-?}" "$(find "$out/corpus/$t" -type f | wc -l)" "$crashes" \
     "$([ "$runs" -gt 1 ] && echo "  ($runs runs)")"
 }
 
@@ -117,9 +121,9 @@ for t in "${targets[@]}"; do
   rm -f "$out/findings/$t"/* 2>/dev/null || true
   run_one "$t" &
   pids+=($!)
-  if [ ${#pids[@]} -ge "$parallel" ]; then wait "${pids[0]}"; pids=("${pids[@]:1}"); fi
+  if [ ${#pids[@]} -ge "$parallel" ]; then wait "${pids[0]}" || true; pids=("${pids[@]:1}"); fi
 done
-for p in "${pids[@]}"; do wait "$p"; done
+for p in "${pids[@]}"; do wait "$p" || true; done  # the findings are counted below, from the files
 
 status=0
 for t in "${targets[@]}"; do
