@@ -69,7 +69,8 @@ def eq3_limits(door_counts, minute_counts, seed=12345, repeats=1, requests_per_d
       curve), from the best point of a grid (a 6, mu 61, sigma 31 values)
       refined by L-BFGS-B in the box;
     - bayes: the posterior mean curve under the uniform prior on the box
-      (the distribution the truths are drawn from), by the same grid.
+      (the distribution the truths are drawn from; the likelihood alone),
+      by quadrature on the same grid.
     Each is scored as the simulation scores a learner: the mean |estimate -
     truth| over whole minutes 0..30 and the Section 6.3.2 test
     (`requests_per_door` windows of 5 to 30 minutes per door, the estimate's
@@ -78,6 +79,7 @@ def eq3_limits(door_counts, minute_counts, seed=12345, repeats=1, requests_per_d
     (the same), "doors": n, "observations_per_door": mean}."""
     import numpy as np
     from scipy.optimize import minimize
+    from scipy.special import erf
 
     rng = np.random.default_rng(seed)
     counts = np.tile(np.asarray(door_counts, dtype=int), repeats)
@@ -92,14 +94,22 @@ def eq3_limits(door_counts, minute_counts, seed=12345, repeats=1, requests_per_d
         th = np.atleast_2d(th)
         return th[:, 0:1] * np.exp(-((t[None, :] - th[:, 1:2]) ** 2) / (2 * th[:, 2:3] ** 2))
 
-    prior = curve(grid, minutes).mean(axis=0)  # Eq. 3's mean curve over the box
+    # The learner's prior curve (eq3_prior_mean): E[a] times the mean over the box
+    # of the bump, the mu integral by erf, the sigma integral by the midpoint rule.
+    sig = 2.0 + (np.arange(400) + 0.5) * 15.0 / 400
+    k = sig[:, None] * np.sqrt(2.0)
+    prior = 0.875 * (sig[:, None] * np.sqrt(np.pi / 2) * (erf((30.0 - minutes[None, :]) / k)
+                                                          - erf((0.0 - minutes[None, :]) / k)) / 30.0).mean(axis=0)
     w_prior = 0.5 / 31.0
     grid_m = curve(grid, minutes)
 
-    def loglik(pt, pm, y):  # pt: (k, n) at the observations, pm: (k, 31) at the minutes
-        pt, pm = np.clip(pt, 1e-9, 1 - 1e-9), np.clip(pm, 1e-9, 1 - 1e-9)
-        return ((y * np.log(pt) + (1 - y) * np.log1p(-pt)).sum(axis=1)
-                + w_prior * (prior * np.log(pm) + (1 - prior) * np.log1p(-pm)).sum(axis=1))
+    def loglik(pt, y):  # pt: (k, n) at the observations
+        pt = np.clip(pt, 1e-9, 1 - 1e-9)
+        return (y * np.log(pt) + (1 - y) * np.log1p(-pt)).sum(axis=1)
+
+    def objective(pt, pm, y):  # the gaussian learner's: the likelihood and its pseudo-observations at the minutes
+        pm = np.clip(pm, 1e-9, 1 - 1e-9)
+        return loglik(pt, y) + w_prior * (prior * np.log(pm) + (1 - prior) * np.log1p(-pm)).sum(axis=1)
 
     err = {"mle": [], "bayes": []}
     got = {"mle": [], "bayes": []}  # per door: the test's reward and the best possible
@@ -108,10 +118,12 @@ def eq3_limits(door_counts, minute_counts, seed=12345, repeats=1, requests_per_d
         truth = lo + rng.random(3) * (hi - lo)
         t = rng.choice(share.size, size=n, p=share) + rng.random(n)
         y = (rng.random(n) < curve(truth, t)[0]).astype(float)
-        ll = loglik(curve(grid, t), grid_m, y)
-        r = minimize(lambda th: -loglik(curve(th, t), curve(th, minutes), y)[0], grid[ll.argmax()],
+        at_t = curve(grid, t)
+        obj = objective(at_t, grid_m, y)
+        r = minimize(lambda th: -objective(curve(th, t), curve(th, minutes), y)[0], grid[obj.argmax()],
                      method="L-BFGS-B", bounds=list(zip(lo, hi)))
-        mle = curve(r.x if r.fun <= -ll.max() else grid[ll.argmax()], minutes)[0]
+        mle = curve(r.x if r.fun <= -obj.max() else grid[obj.argmax()], minutes)[0]
+        ll = loglik(at_t, y)  # the posterior under the uniform prior: the likelihood alone
         post = np.exp(ll - ll.max())
         bayes = post @ grid_m / post.sum()
         true_m = curve(truth, minutes)[0]
@@ -152,7 +164,7 @@ def observation_counts(data, key):
         doors += r["door_observations"]
         m = r["minute_observations"]
         minutes = m if minutes is None else [x + y for x, y in zip(minutes, m)]
-    return (doors, minutes) if doors else None
+    return (doors, minutes) if doors and sum(minutes) > 0 else None
 
 
 def main():

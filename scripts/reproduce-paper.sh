@@ -16,6 +16,10 @@
 #                      0 skips them): informed and uninformed with
 #                      --learner kernel|gaussian|spline on --truth eq3|two-bump,
 #                      into OUT/learners/, figures by scripts/learner_figures.py
+#   TIMING_TRIALS=n    trials of the request-timing comparison (default TRIALS;
+#                      0 skips it): informed and none with --request-timing
+#                      earliest and ipopt into OUT/request-timing/, figure and
+#                      table by scripts/request_timing_figures.py
 # docs/simulation.md describes the protocol and the output.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -27,6 +31,7 @@ THREADS="${THREADS:-$(nproc)}"
 ALGORITHMS="${ALGORITHMS:-paper,ils}"
 OUT="${OUT:-results/paper}"
 LEARNER_TRIALS="${LEARNER_TRIALS:-10}"
+TIMING_TRIALS="${TIMING_TRIALS:-$TRIALS}"
 
 source scripts/simlib.sh
 t_start=$(now)
@@ -68,25 +73,10 @@ if [ "$LEARNER_TRIALS" -gt 0 ]; then
   runs=""
   for truth in eq3 two-bump; do
     for learner in kernel gaussian spline; do
-      file="$learner-$truth.jsonl"
-      lcmd=("$EXSCHED_CLI" simulate --algorithms informed,uninformed --learner "$learner" --truth "$truth"
-            --trials "$LEARNER_TRIALS" --intervals "$INTERVALS" --seed "$SEED" --threads "$THREADS" --quiet
-            -o "$OUT/learners/$file")
-      echo "reproduce-paper: ${lcmd[*]}"
-      t_run=$(now)
-      set +e
-      "${lcmd[@]}"
-      rc=$?
-      set -e
-      if [ "$rc" -ne 0 ]; then
-        echo "reproduce-paper: learner run failed (exit $rc)" >&2
-        exit "$rc"
-      fi
-      run_s=$(elapsed "$t_run")
-      gzip -9 -f "$OUT/learners/$file"
-      [ -n "$runs" ] && runs="$runs,"
-      runs="$runs
-  {\"command\": \"$(printf '%s ' "${lcmd[@]}" | sed 's/ $//')\", \"file\": \"$file.gz\", \"wall_s\": $run_s}"
+      timed_run reproduce-paper "$OUT/learners/$learner-$truth.jsonl" "" \
+        "$EXSCHED_CLI" simulate --algorithms informed,uninformed --learner "$learner" --truth "$truth" \
+        --trials "$LEARNER_TRIALS" --intervals "$INTERVALS" --seed "$SEED" --threads "$THREADS" --quiet \
+        -o "$OUT/learners/$learner-$truth.jsonl"
     done
   done
   cat > "$OUT/learners/run.json" <<JSON
@@ -97,5 +87,24 @@ if [ "$LEARNER_TRIALS" -gt 0 ]; then
 JSON
   /usr/bin/python3 scripts/learner_figures.py "$OUT/learners/run.json"
   echo "reproduce-paper: with the learner runs, total $(elapsed "$t_start") s"
+fi
+
+# Beyond the paper: the robot's own deliveries, earliest against Ipopt request timing (docs/timing.md).
+if [ "$TIMING_TRIALS" -gt 0 ]; then
+  mkdir -p "$OUT/request-timing"
+  runs=""
+  for timing in earliest ipopt; do
+    timed_run reproduce-paper "$OUT/request-timing/$timing.jsonl" "" \
+      "$EXSCHED_CLI" simulate --algorithms informed,none --request-timing "$timing" --trials "$TIMING_TRIALS" \
+      --intervals "$INTERVALS" --seed "$SEED" --threads "$THREADS" --quiet -o "$OUT/request-timing/$timing.jsonl"
+  done
+  cat > "$OUT/request-timing/run.json" <<JSON
+{"seed": $SEED, "threads": $THREADS, "nproc": $(nproc), "cpu": "$cpu", "commit": "$commit", "dirty_tree": $dirty,
+ "total_wall_s": $(elapsed "$t_start"),
+ "runs": [$runs
+ ]}
+JSON
+  /usr/bin/python3 scripts/request_timing_figures.py "$OUT/request-timing/run.json"
+  echo "reproduce-paper: with the request-timing runs, total $(elapsed "$t_start") s"
 fi
 exit "$sim_rc"

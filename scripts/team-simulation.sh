@@ -42,23 +42,13 @@ done
 # The code's state before the runs write into OUT (which may be in the tree).
 code_state
 mkdir -p "$OUT"
-runs=""
 # one_run FILE TRIALS ALGORITHMS [--opt K=V]: a simulate run into OUT/FILE.gz, listed in run.json
 one_run() {
   local file="$1" trials="$2" algorithms="$3"
   shift 3
-  local cmd=("$EXSCHED_CLI" simulate --robots "$m" --algorithms "$algorithms" --trials "$trials"
-             --intervals "$INTERVALS" --seed "$SEED" --threads "$THREADS" "$@" --quiet -o "$OUT/$file")
-  echo "team-simulation: ${cmd[*]}"
-  local t_run
-  t_run=$(now)
-  "${cmd[@]}"  # exit 1 (a rejected schedule or none) or 2 (bad input) stops the script
-  local run_s
-  run_s=$(elapsed "$t_run")
-  gzip -9 -f "$OUT/$file"
-  [ -n "$runs" ] && runs="$runs,"
-  runs="$runs
-  {\"command\": \"$(printf '%s ' "${cmd[@]}" | sed 's/ $//')\", \"file\": \"$file.gz\", \"robots\": $m, \"wall_s\": $run_s}"
+  timed_run team-simulation "$OUT/$file" "\"robots\": $m" \
+    "$EXSCHED_CLI" simulate --robots "$m" --algorithms "$algorithms" --trials "$trials" \
+    --intervals "$INTERVALS" --seed "$SEED" --threads "$THREADS" "$@" --quiet -o "$OUT/$file"
 }
 for m in $ROBOTS; do
   one_run "m$m.jsonl" "$TRIALS" "$ALGORITHMS"

@@ -170,4 +170,34 @@ TEST(SimulateCli, TeamScriptWritesTheTableAndFigures) {
   fs::remove_all(d);
 }
 
+TEST(SimulateCli, PaperScriptWritesEveryFigureAndTable) {
+  // scripts/reproduce-paper.sh end to end on a tiny protocol: the paper's
+  // runs, the learner runs and the request-timing runs, each with its figures.
+  const fs::path d = scratch();
+  const std::string cmd = "cd " + exsched::testing::source_path(".").string() +
+                          " && EXSCHED_CLI=" + exsched::testing::cli_path() +
+                          " ALGORITHMS=informed,none TRIALS=2 INTERVALS=10 LEARNER_TRIALS=1 THREADS=1 OUT=" +
+                          d.string() + " ./scripts/reproduce-paper.sh >" + (d / "log.txt").string() + " 2>&1";
+  const int status = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << read_text(d / "log.txt");
+  for (const char* f : {"simulation.jsonl.gz", "run.json", "fig6.png", "fig7.png", "fig8.png", "README.md",
+                        "learners/run.json", "learners/learners.csv", "learners/learners_error.png",
+                        "learners/gaussian-eq3.jsonl.gz", "learners/spline-two-bump.jsonl.gz",
+                        "request-timing/run.json", "request-timing/earliest.jsonl.gz",
+                        "request-timing/ipopt.jsonl.gz", "request-timing/request_timing.png",
+                        "request-timing/request_timing.csv"})
+    EXPECT_TRUE(fs::exists(d / f)) << f;
+  const std::string learners = read_text(d / "learners" / "README.md");
+  EXPECT_NE(learners.find("| eq3 | gaussian | informed | 1 |"), std::string::npos) << learners;
+  EXPECT_NE(learners.find("What Eq. 3's family can reach"), std::string::npos) << learners;
+  EXPECT_NE(learners.find("schedules rejected by the checker: **0**"), std::string::npos) << learners;
+  const std::string timing = read_text(d / "request-timing" / "README.md");
+  EXPECT_NE(timing.find("**informed**"), std::string::npos) << timing;
+  EXPECT_NE(timing.find("**none**"), std::string::npos) << timing;
+  EXPECT_NE(timing.find("| achieved success per delivery |"), std::string::npos) << timing;
+  EXPECT_NE(timing.find("schedules rejected by the checker or missing: **0**"), std::string::npos) << timing;
+  EXPECT_NE(timing.find("--request-timing ipopt --trials 2"), std::string::npos) << timing;
+  fs::remove_all(d);
+}
+
 }  // namespace
