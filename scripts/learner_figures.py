@@ -210,7 +210,7 @@ def main():
           f"- machine: {run.get('nproc')} cores ({run.get('cpu')})",
           f"- schedules rejected by the checker: **{sum(r[10] for r in rows)}**",
           f"- wall time of the learner runs: **{sum(r['wall_s'] for r in run['runs']):.1f} s**; "
-          f"of the whole reproduction (build, the paper's runs and figures, these runs and figures): "
+          f"of the reproduction up to here (build, the paper's runs and figures, these runs and figures): "
           "@TOTAL@", ""]
     L += ["## After the last interval (mean ± one std over trials)", "",
           "| truth | learner | algorithm | trials | model error | success rate | observations |",
