@@ -18,7 +18,10 @@
 # FUZZ_CPU=N repeats each target's run of SECONDS (on its grown corpus; with
 # FUZZ_SEED, run k has seed FUZZ_SEED + k) until the runs have used N CPU
 # seconds: a CPU budget that holds on a shared machine. The line per target
-# gives the totals over its runs.
+# gives the totals over its runs. The corpora of every target but optw are
+# kept in tests/fuzz/corpus/TARGET.tar.gz: unpacked before the runs, and with
+# FUZZ_KEEP=1 minimised (-merge=1) and packed again after a run without
+# findings.
 # docs/reliability.md describes the targets.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -59,6 +62,16 @@ seed() {
     ln -sf "$(realpath "$f")" "$dir/$(realpath --relative-to="$root/.." "$f" | tr / _)"
   done
 }
+# The kept corpora (tests/fuzz/corpus/TARGET.tar.gz, every target but optw,
+# whose corpus holds mutated copies of the shared instances): unpacked into
+# the target's corpus, so a run on a new machine goes on from where the kept
+# one stopped.
+keep="$root/tests/fuzz/corpus"
+for t in "${targets[@]}"; do
+  [ "$t" != optw ] && [ -f "$keep/$t.tar.gz" ] || continue
+  mkdir -p "$out/corpus/$t"
+  tar -xzf "$keep/$t.tar.gz" -C "$out/corpus/$t"
+done
 rm -rf "$out/seeds"
 shopt -s nullglob globstar
 seed "$out/seeds/optw" tests/data/good/*.txt tests/data/bad/optw_* tests/data/bad/empty.txt
@@ -135,4 +148,22 @@ for t in "${targets[@]}"; do
   done
 done
 [ $status -eq 0 ] && echo "== fuzz: no findings (${#targets[@]} targets)"
+
+# FUZZ_KEEP=1, after a run without findings: each target's corpus, minimised
+# by libFuzzer's -merge=1 (the inputs that add coverage), packed into
+# tests/fuzz/corpus/TARGET.tar.gz (sorted, no owners or times: the same
+# inputs give the same bytes).
+if [ "${FUZZ_KEEP:-0}" = 1 ] && [ $status -eq 0 ]; then
+  mkdir -p "$keep"
+  for t in "${targets[@]}"; do
+    [ "$t" != optw ] || { echo "fuzz.sh: optw's corpus is not kept (mutated copies of the shared instances)"; continue; }
+    min="$out/minimised/$t"
+    rm -rf "$min" && mkdir -p "$min"
+    "$bin/fuzz_$t" -merge=1 -timeout="$timeout" -rss_limit_mb=2048 "$min" "$out/corpus/$t" >"$out/logs/$t.merge.log" 2>&1 ||
+      { echo "fuzz.sh: merging $t's corpus failed (log: $out/logs/$t.merge.log)" >&2; exit 1; }
+    tar --sort=name --mtime=@0 --owner=0 --group=0 --numeric-owner -C "$min" -cf - . | gzip -9 -n >"$keep/$t.tar.gz.tmp"
+    mv "$keep/$t.tar.gz.tmp" "$keep/$t.tar.gz"
+    echo "fuzz.sh: kept $t: $(find "$min" -type f | wc -l) inputs of $(find "$out/corpus/$t" -type f | wc -l), $(du -k "$keep/$t.tar.gz" | cut -f1) KB"
+  done
+fi
 exit $status
