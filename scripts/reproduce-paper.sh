@@ -79,12 +79,7 @@ if [ "$LEARNER_TRIALS" -gt 0 ]; then
         -o "$OUT/learners/$learner-$truth.jsonl"
     done
   done
-  cat > "$OUT/learners/run.json" <<JSON
-{"seed": $SEED, "threads": $THREADS, "nproc": $(nproc), "cpu": "$cpu", "commit": "$commit", "dirty_tree": $dirty,
- "total_wall_s": $(elapsed "$t_start"),
- "runs": [$runs
- ]}
-JSON
+  write_run_json "$OUT/learners/run.json" "\"total_wall_s\": $(elapsed "$t_start")"
   /usr/bin/python3 scripts/learner_figures.py "$OUT/learners/run.json"
   echo "reproduce-paper: with the learner runs, total $(elapsed "$t_start") s"
 fi
@@ -98,12 +93,7 @@ if [ "$TIMING_TRIALS" -gt 0 ]; then
       "$EXSCHED_CLI" simulate --algorithms informed,none --request-timing "$timing" --trials "$TIMING_TRIALS" \
       --intervals "$INTERVALS" --seed "$SEED" --threads "$THREADS" --quiet -o "$OUT/request-timing/$timing.jsonl"
   done
-  cat > "$OUT/request-timing/run.json" <<JSON
-{"seed": $SEED, "threads": $THREADS, "nproc": $(nproc), "cpu": "$cpu", "commit": "$commit", "dirty_tree": $dirty,
- "total_wall_s": $(elapsed "$t_start"),
- "runs": [$runs
- ]}
-JSON
+  write_run_json "$OUT/request-timing/run.json" "\"total_wall_s\": $(elapsed "$t_start")"
   /usr/bin/python3 scripts/request_timing_figures.py "$OUT/request-timing/run.json"
   echo "reproduce-paper: with the request-timing runs, total $(elapsed "$t_start") s"
 fi

@@ -8,6 +8,7 @@
 #                               files: call it before the script writes its
 #                               outputs, which are tracked files) and cpu
 #   timed_run NAME FILE EXTRA CMD...   one run of a run.json list ($runs)
+#   write_run_json FILE EXTRA   the run.json of those runs
 # The caller has run `cd` to the repository's top and `set -euo pipefail`.
 
 now() { date +%s.%N; }
@@ -54,4 +55,15 @@ timed_run() {
   [ -n "$runs" ] && runs="$runs,"
   runs="$runs
   {\"command\": \"$*\", \"file\": \"$(basename "$file").gz\"${extra:+, $extra}, \"wall_s\": $run_s}"
+}
+
+# write_run_json FILE EXTRA: the run.json of $runs (SEED, THREADS, the
+# machine, the code state of code_state, the JSON members EXTRA, the runs).
+write_run_json() {
+  cat >"$1" <<JSON
+{"seed": $SEED, "threads": $THREADS, "nproc": $(nproc), "cpu": "$cpu", "commit": "$commit", "dirty_tree": $dirty,
+ $2,
+ "runs": [$runs
+ ]}
+JSON
 }

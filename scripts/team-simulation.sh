@@ -57,10 +57,5 @@ for m in $ROBOTS; do
   fi
 done
 
-cat > "$OUT/run.json" <<JSON
-{"seed": $SEED, "threads": $THREADS, "nproc": $(nproc), "cpu": "$cpu", "commit": "$commit", "dirty_tree": $dirty,
- "date": "$(date -u +%Y-%m-%d)",
- "runs": [$runs
- ]}
-JSON
+write_run_json "$OUT/run.json" "\"date\": \"$(date -u +%Y-%m-%d)\""
 /usr/bin/python3 scripts/team_figures.py "$OUT/run.json"
