@@ -149,16 +149,23 @@ TEST(SimulateCli, BadArgumentsAreOneLineAndExitTwo) {
   fs::remove_all(d);
 }
 
+// Runs scripts/SCRIPT from the source tree with this build's exsched, the
+// environment ENV and OUT=d, its output in d/log.txt; true when it exits 0.
+bool run_script(const std::string& script, const std::string& env, const fs::path& d) {
+  const std::string cmd = "cd " + exsched::testing::source_path(".").string() +
+                          " && EXSCHED_CLI=" + exsched::testing::cli_path() + " " + env + " OUT=" + d.string() +
+                          " ./scripts/" + script + " >" + (d / "log.txt").string() + " 2>&1";
+  const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+}
+
 TEST(SimulateCli, TeamScriptWritesTheTableAndFigures) {
   // scripts/team-simulation.sh end to end on a tiny protocol: one run per team
   // size and one with the --opt variant, then scripts/team_figures.py.
   const fs::path d = scratch();
-  const std::string cmd = "cd " + exsched::testing::source_path(".").string() +
-                          " && EXSCHED_CLI=" + exsched::testing::cli_path() +
-                          " ROBOTS='1 2' ALGORITHMS=informed,none TRIALS=2 INTERVALS=4 VARIANT_TRIALS=1 THREADS=1 OUT=" +
-                          d.string() + " ./scripts/team-simulation.sh >" + (d / "log.txt").string() + " 2>&1";
-  const int status = std::system(cmd.c_str());
-  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << read_text(d / "log.txt");
+  ASSERT_TRUE(run_script("team-simulation.sh",
+                         "ROBOTS='1 2' ALGORITHMS=informed,none TRIALS=2 INTERVALS=4 VARIANT_TRIALS=1 THREADS=1", d))
+      << read_text(d / "log.txt");
   for (const char* f : {"m1.jsonl.gz", "m2.jsonl.gz", "m1-retime-ipopt.jsonl.gz", "m2-retime-ipopt.jsonl.gz",
                         "run.json", "team.csv", "team_error.png", "team_success.png", "team_minutes.png"})
     EXPECT_TRUE(fs::exists(d / f)) << f;
@@ -174,12 +181,9 @@ TEST(SimulateCli, PaperScriptWritesEveryFigureAndTable) {
   // scripts/reproduce-paper.sh end to end on a tiny protocol: the paper's
   // runs, the learner runs and the request-timing runs, each with its figures.
   const fs::path d = scratch();
-  const std::string cmd = "cd " + exsched::testing::source_path(".").string() +
-                          " && EXSCHED_CLI=" + exsched::testing::cli_path() +
-                          " ALGORITHMS=informed,none TRIALS=2 INTERVALS=10 LEARNER_TRIALS=1 THREADS=1 OUT=" +
-                          d.string() + " ./scripts/reproduce-paper.sh >" + (d / "log.txt").string() + " 2>&1";
-  const int status = std::system(cmd.c_str());
-  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << read_text(d / "log.txt");
+  ASSERT_TRUE(run_script("reproduce-paper.sh", "ALGORITHMS=informed,none TRIALS=2 INTERVALS=10 LEARNER_TRIALS=1 THREADS=1",
+                         d))
+      << read_text(d / "log.txt");
   for (const char* f : {"simulation.jsonl.gz", "run.json", "fig6.png", "fig7.png", "fig8.png", "README.md",
                         "learners/run.json", "learners/learners.csv", "learners/learners_error.png",
                         "learners/gaussian-eq3.jsonl.gz", "learners/spline-two-bump.jsonl.gz",
