@@ -57,6 +57,22 @@ def plot(data, key, ylabel, title, path, marker=None):
     plt.close(fig)
 
 
+def eq3_prior_mean(minutes=30):
+    """The gaussian learner's prior mean curve at minutes 0..minutes, for Eq. 3's
+    box (a in [0.75, 1], mu in [0, 30], sigma in [2, 17]): E[a] times the mean
+    over the box of the bump, the mu integral by erf, the sigma integral by the
+    midpoint rule on 400 cells. The C++ eq3_prior_mean computes the same; a
+    test (tests/office/learners_test.cpp) holds the two equal."""
+    import numpy as np
+    from scipy.special import erf
+
+    t = np.arange(minutes + 1.0)
+    sig = 2.0 + (np.arange(400) + 0.5) * 15.0 / 400
+    k = sig[:, None] * np.sqrt(2.0)
+    return 0.875 * (sig[:, None] * np.sqrt(np.pi / 2) * (erf((30.0 - t[None, :]) / k)
+                                                         - erf((0.0 - t[None, :]) / k)) / 30.0).mean(axis=0)
+
+
 def eq3_limits(door_counts, minute_counts, seed=12345, repeats=1, requests_per_door=50):
     """What a learner of Eq. 3's family can reach from as many observations per
     door, spread over the minutes, as a run gave the robot: the run's per-door
@@ -79,7 +95,6 @@ def eq3_limits(door_counts, minute_counts, seed=12345, repeats=1, requests_per_d
     (the same), "doors": n, "observations_per_door": mean}."""
     import numpy as np
     from scipy.optimize import minimize
-    from scipy.special import erf
 
     rng = np.random.default_rng(seed)
     counts = np.tile(np.asarray(door_counts, dtype=int), repeats)
@@ -94,12 +109,7 @@ def eq3_limits(door_counts, minute_counts, seed=12345, repeats=1, requests_per_d
         th = np.atleast_2d(th)
         return th[:, 0:1] * np.exp(-((t[None, :] - th[:, 1:2]) ** 2) / (2 * th[:, 2:3] ** 2))
 
-    # The learner's prior curve (eq3_prior_mean): E[a] times the mean over the box
-    # of the bump, the mu integral by erf, the sigma integral by the midpoint rule.
-    sig = 2.0 + (np.arange(400) + 0.5) * 15.0 / 400
-    k = sig[:, None] * np.sqrt(2.0)
-    prior = 0.875 * (sig[:, None] * np.sqrt(np.pi / 2) * (erf((30.0 - minutes[None, :]) / k)
-                                                          - erf((0.0 - minutes[None, :]) / k)) / 30.0).mean(axis=0)
+    prior = eq3_prior_mean()
     w_prior = 0.5 / 31.0
     grid_m = curve(grid, minutes)
 
@@ -211,7 +221,7 @@ def main():
           f"- schedules rejected by the checker: **{sum(r[10] for r in rows)}**",
           f"- wall time of the learner runs: **{sum(r['wall_s'] for r in run['runs']):.1f} s**; "
           f"of the reproduction up to here (build, the paper's runs and figures, these runs and figures): "
-          "@TOTAL@", ""]
+          "**@TOTAL@**", ""]
     L += ["## After the last interval (mean ± one std over trials)", "",
           "| truth | learner | algorithm | trials | model error | success rate | observations |",
           "|---|---|---|---|---|---|---|"]
@@ -266,9 +276,7 @@ def main():
         best = min((l for l in LEARNERS if get("two-bump", l, "informed")),
                    key=lambda l: get("two-bump", l, "informed")[0][0])
         L.append(f"The learner with the lowest informed error on the two-bump truth: {best}.")
-    # The reproduction's wall time up to this script (run.json), then this script's own.
-    total = run.get("total_wall_s", float("nan")) + time.time() - started
-    L = [line.replace("@TOTAL@", f"**{total:.1f} s**") for line in L]
+    L = simrecords.with_total(L, run, started)
     simrecords.write_readme("learner_figures", out, L, run, "learners_error.png, learners_success.png, learners.csv")
 
 

@@ -52,16 +52,6 @@ METRICS = [
 ]
 
 
-def mean_se(values):
-    n = len(values)
-    if n == 0:
-        return float("nan"), float("nan")
-    m = sum(values) / n
-    if n < 2:
-        return m, 0.0
-    return m, math.sqrt(sum((v - m) ** 2 for v in values) / (n - 1) / n)
-
-
 def per_trial(trials, fn, last_only):
     """Each trial's mean of fn over its intervals (or its last interval's value)."""
     out = []
@@ -114,7 +104,7 @@ def main():
     table, rows = {}, []
     for a in algorithms:
         for name, fn, last_only, digits in METRICS:
-            e, i = (mean_se(per_trial(data.get((t, a), {}), fn, last_only)) for t in TIMINGS)
+            e, i = (simrecords.mean_se(per_trial(data.get((t, a), {}), fn, last_only)) for t in TIMINGS)
             table[(a, name)] = (e, i)
             rows.append([a, name, e[0], e[1], i[0], i[1], i[0] - e[0]])
         for t in TIMINGS:
@@ -190,8 +180,7 @@ def main():
     L += [f"- Schedules rejected by the checker or missing, both timings, all algorithms: **{bad}**.",
           "- The gain is bounded by the restricted windows: Eq. 1/2 already keep each request near its modelled "
           "best minutes, and `ipopt` only moves it inside that window."]
-    total = run.get("total_wall_s", float("nan")) + time.time() - started  # up to run.json, then this script
-    L = [line.replace("@TOTAL@", f"{total:.1f} s").replace("@BAD@", str(bad)) for line in L]
+    L = [line.replace("@BAD@", str(bad)) for line in simrecords.with_total(L, run, started)]
     simrecords.write_readme("request_timing_figures", out, L, run, "request_timing.png, request_timing.csv")
 
 

@@ -6,6 +6,7 @@ import gzip
 import json
 import os
 import sys
+import time
 
 import numpy as np  # a dependency of Debian's matplotlib
 
@@ -71,6 +72,19 @@ def mean_std(values):
     if v.size == 0:
         return float("nan"), float("nan")
     return float(v.mean()), float(v.std(ddof=1)) if v.size > 1 else 0.0
+
+
+def mean_se(values):
+    """Mean and standard error of the mean (mean_std's std over the square root of the count)."""
+    m, s = mean_std(values)
+    return m, s / np.sqrt(len(values)) if len(values) else s
+
+
+def with_total(lines, run, started):
+    """`lines` with @TOTAL@ replaced by the wall time of the whole reproduction so far: run.json's
+    total_wall_s (up to the figure script) plus the figure script's own time since `started`."""
+    total = run.get("total_wall_s", float("nan")) + time.time() - started
+    return [line.replace("@TOTAL@", f"{total:.1f} s") for line in lines]
 
 
 def series(trials, key):

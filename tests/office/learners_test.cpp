@@ -5,7 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
+#include <sstream>
+#include <string>
 #include <vector>
 
 #include "exsched/problem/office/door_learner.hpp"
@@ -13,6 +16,7 @@
 #include "exsched/problem/office/learner.hpp"
 #include "exsched/problem/office/seeded_random.hpp"
 #include "exsched/problem/office/spline_learner.hpp"
+#include "test_support.hpp"
 
 namespace exsched::office {
 namespace {
@@ -122,6 +126,26 @@ TEST(GaussianLearner, RecoversKnownParametersFrom2000Observations) {
     EXPECT_NEAR(got.sigma, want.sigma, 0.7) << want.mu;
     EXPECT_LT(max_curve_gap(l, truth), 0.06) << want.mu;
   }
+}
+
+TEST(GaussianLearner, TheFigureScriptsPriorCurveIsThisOne) {
+  // scripts/learner_figures.py rebuilds the prior mean curve in numpy for its
+  // Eq. 3 reference (eq3_limits); this holds the two the same.
+  const std::string cmd = "cd " + exsched::testing::source_path("scripts").string() +
+                          " && /usr/bin/python3 -c 'import learner_figures as f; "
+                          "print(\" \".join(repr(float(x)) for x in f.eq3_prior_mean()))' 2>&1";
+  FILE* p = ::popen(cmd.c_str(), "r");
+  ASSERT_NE(p, nullptr) << cmd;
+  std::string text;
+  char buf[4096];
+  while (std::fgets(buf, sizeof buf, p) != nullptr) text += buf;
+  ASSERT_EQ(::pclose(p), 0) << text;
+  std::istringstream in(text);
+  std::vector<double> script;
+  for (double v = 0; in >> v;) script.push_back(v);
+  const std::vector<double> prior = eq3_prior_mean(TruthRanges{}, 30);
+  ASSERT_EQ(script.size(), prior.size()) << text;
+  for (std::size_t m = 0; m < prior.size(); ++m) EXPECT_NEAR(script[m], prior[m], 1e-12) << "minute " << m;
 }
 
 TEST(GaussianLearner, WithoutObservationsFitsThePriorMeanCurve) {
